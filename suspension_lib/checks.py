@@ -1,0 +1,249 @@
+"""Checks of reproduced numbers against the thesis, and the records behind the scorecard.
+
+A chapter creates one :class:`Scorecard`, compares each number it reproduces
+with the printed one (:meth:`Scorecard.compare`) or tests a statement
+(:meth:`Scorecard.claim`), and saves the records at the end
+(:meth:`Scorecard.save`). Each comparison *asserts*: it raises
+:class:`ThesisCheckFailed` (an ``AssertionError``) when the status is not the
+one the chapter expects, so a notebook that stops reproducing a number fails
+its test and the book build. The book's scorecard page is generated from the
+saved records (:func:`load_records`, :func:`scorecard_table`).
+
+Statuses:
+
+REPRODUCED
+    The difference is within the stated tolerance (by default, half a unit of
+    the last printed digit: what rounding alone explains).
+PARTIAL
+    Outside that tolerance but within a wider, stated one; the note says why.
+DIVERGES
+    Outside both; the note says why (a misprint, a convention, a model error).
+
+This module imports nothing from the rest of the package but :mod:`.thesis`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from . import thesis
+
+REPRODUCED, PARTIAL, DIVERGES = "REPRODUCED", "PARTIAL", "DIVERGES"
+STATUSES = (REPRODUCED, PARTIAL, DIVERGES)
+
+#: Folder, relative to a chapter notebook, where its records are written.
+RECORDS_FOLDER = "_checks"
+
+
+class ThesisCheckFailed(AssertionError):
+    """A reproduced number or statement did not have the status the chapter expects."""
+
+
+@dataclass(frozen=True)
+class CheckRecord:
+    """One check, as it appears on the scorecard."""
+
+    chapter: str
+    key: str
+    quantity: str
+    source: str
+    thesis: str
+    reproduced: str
+    difference: str
+    tolerance: str
+    status: str
+    note: str
+
+
+class Scorecard:
+    """The checks of one chapter.
+
+    Parameters
+    ----------
+    chapter : str
+        The chapter's document name, e.g. ``"01_passive_quarter_car"``.
+    title : str
+        Its title, as shown on the scorecard.
+    """
+
+    def __init__(self, chapter: str, title: str):
+        if not chapter or not isinstance(chapter, str):
+            raise ValueError("chapter must be a non-empty string")
+        self.chapter = chapter
+        self.title = title
+        self.records: list[CheckRecord] = []
+
+    # ----------------------------------------------------------------- checks
+    def compare(self, key: str, reproduced: float, *, tolerance: float | None = None,
+                partial_tolerance: float | None = None, relative: bool = False,
+                expect: str = REPRODUCED, note: str = "", unit_scale: float = 1.0) -> CheckRecord:
+        """Compare a reproduced number with the thesis value ``key`` and record it.
+
+        Parameters
+        ----------
+        key : str
+            Key of a :class:`suspension_lib.thesis.ThesisValue`.
+        reproduced : float
+            Our value, in the unit of the thesis value (after ``unit_scale``).
+        tolerance : float, optional
+            Largest ``|reproduced - thesis|`` counted as REPRODUCED. Default: the
+            printed value's rounding tolerance (half a unit of its last digit).
+        partial_tolerance : float, optional
+            Largest difference counted as PARTIAL (default: none, so anything
+            beyond ``tolerance`` DIVERGES).
+        relative : bool
+            Tolerances are relative to ``|thesis|`` instead of absolute.
+        expect : str
+            The status the chapter asserts. A PARTIAL or DIVERGES expectation needs
+            a ``note`` that explains it.
+        note : str
+            Why the number is what it is (required unless REPRODUCED).
+        unit_scale : float
+            Multiply ``reproduced`` by this before comparing (e.g. 100 for m -> cm).
+
+        Raises
+        ------
+        ThesisCheckFailed
+            When the status is not ``expect``.
+        """
+        entry = thesis.value(key)
+        ours = float(reproduced) * unit_scale
+        if not math.isfinite(ours):
+            raise ThesisCheckFailed(f"{key}: reproduced value is not finite ({reproduced!r})")
+        tol = entry.rounding_tolerance if tolerance is None else float(tolerance)
+        scale = abs(entry.value) if relative else 1.0
+        diff = ours - entry.value
+        if abs(diff) <= tol * scale:
+            status = REPRODUCED
+        elif partial_tolerance is not None and abs(diff) <= partial_tolerance * scale:
+            status = PARTIAL
+        else:
+            status = DIVERGES
+        tol_text = f"{tol:.3g}" + (" (relative)" if relative else f" {entry.unit}".rstrip())
+        if partial_tolerance is not None:
+            tol_text += f"; partial {partial_tolerance:.3g}" + (" (relative)" if relative else "")
+        record = CheckRecord(
+            chapter=self.chapter, key=key, quantity=entry.description, source=entry.source,
+            thesis=f"{entry.printed} {entry.unit}".strip(), reproduced=f"{_fmt(ours)} {entry.unit}".strip(),
+            difference=_fmt(diff), tolerance=tol_text, status=status, note=note,
+        )
+        return self._settle(record, expect)
+
+    def claim(self, key: str, holds: bool, evidence: str, *, expect: bool = True) -> CheckRecord:
+        """Record whether the thesis statement ``key`` holds, with the evidence.
+
+        ``expect`` is what the chapter asserts: True (the statement holds,
+        REPRODUCED) or False (it does not, DIVERGES; the evidence says why).
+        """
+        entry = thesis.claim(key)
+        if not evidence:
+            raise ValueError("evidence must say what was measured")
+        status = REPRODUCED if holds else DIVERGES
+        record = CheckRecord(
+            chapter=self.chapter, key=key, quantity=entry.statement, source=entry.source,
+            thesis="holds", reproduced="holds" if holds else "does not hold", difference="",
+            tolerance="", status=status, note=evidence,
+        )
+        return self._settle(record, REPRODUCED if expect else DIVERGES)
+
+    def _settle(self, record: CheckRecord, expect: str) -> CheckRecord:
+        if expect not in STATUSES:
+            raise ValueError(f"expect must be one of {STATUSES}, got {expect!r}")
+        if expect != REPRODUCED and not record.note:
+            raise ValueError(f"{record.key}: a check expected to be {expect} needs a note saying why")
+        if any(r.key == record.key for r in self.records):
+            raise ValueError(f"{record.key} is already checked in {self.chapter}")
+        if record.status != expect:
+            raise ThesisCheckFailed(
+                f"{record.key} ({record.source}): thesis {record.thesis}, reproduced {record.reproduced}, "
+                f"difference {record.difference}, tolerance {record.tolerance}: status {record.status}, "
+                f"expected {expect}"
+            )
+        self.records.append(record)
+        return record
+
+    # ----------------------------------------------------------------- output
+    def counts(self) -> dict[str, int]:
+        """Number of records per status."""
+        return {s: sum(r.status == s for r in self.records) for s in STATUSES}
+
+    def save(self, folder: str | Path = RECORDS_FOLDER) -> Path:
+        """Write the records to ``folder/<chapter>.json`` and return the path."""
+        if not self.records:
+            raise ValueError(f"{self.chapter}: no checks recorded; nothing to save")
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        path = folder / f"{self.chapter}.json"
+        payload = {"chapter": self.chapter, "title": self.title, "records": [asdict(r) for r in self.records]}
+        path.write_text(json.dumps(payload, indent=1))
+        return path
+
+    def to_markdown(self) -> str:
+        """The chapter's checks as a Markdown table."""
+        return scorecard_table([{"chapter": self.chapter, "title": self.title,
+                                 "records": [asdict(r) for r in self.records]}], chapter_headings=False)
+
+    def _repr_markdown_(self) -> str:
+        counts = ", ".join(f"{n} {s}" for s, n in self.counts().items() if n)
+        return f"**{self.title}: {len(self.records)} checks** ({counts})\n\n" + self.to_markdown()
+
+
+def _fmt(x: float) -> str:
+    if x == 0:
+        return "0"
+    return f"{x:.4g}"
+
+
+def load_records(folder: str | Path, chapters: list[str]) -> list[dict]:
+    """Read the saved records of ``chapters`` (document names) from ``folder``.
+
+    Raises
+    ------
+    FileNotFoundError
+        When a chapter has no records: it was not executed, or saves none.
+    """
+    folder = Path(folder)
+    out = []
+    for chapter in chapters:
+        path = folder / f"{chapter}.json"
+        if not path.exists():
+            raise FileNotFoundError(f"no check records for chapter {chapter!r} at {path}: "
+                                    "execute the chapter notebook first (the book build does)")
+        data = json.loads(path.read_text())
+        for record in data["records"]:
+            if record["status"] not in STATUSES:
+                raise ValueError(f"{path}: unknown status {record['status']!r}")
+        out.append(data)
+    return out
+
+
+def _cell(text: str) -> str:
+    return str(text).replace("|", "\\|").replace("\n", " ")
+
+
+def scorecard_table(chapters: list[dict], *, chapter_headings: bool = True) -> str:
+    """A Markdown table of the records of several chapters (as returned by :func:`load_records`)."""
+    header = ("| quantity | source | thesis | reproduced | difference | tolerance | status | why / evidence |\n"
+              "|---|---|---|---|---|---|---|---|\n")
+    blocks = []
+    for data in chapters:
+        rows = "".join(
+            "| " + " | ".join(_cell(r[k]) for k in ("quantity", "source", "thesis", "reproduced", "difference",
+                                                    "tolerance")) + f" | **{r['status']}** | {_cell(r['note'])} |\n"
+            for r in data["records"]
+        )
+        title = f"### {data['title']}\n\n" if chapter_headings else ""
+        blocks.append(title + header + rows)
+    return "\n".join(blocks)
+
+
+def status_totals(chapters: list[dict]) -> dict[str, int]:
+    """Number of records per status over several chapters."""
+    totals = dict.fromkeys(STATUSES, 0)
+    for data in chapters:
+        for r in data["records"]:
+            totals[r["status"]] += 1
+    return totals

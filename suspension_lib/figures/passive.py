@@ -1,0 +1,153 @@
+"""Figures of chapter 1, the passive quarter car (thesis secs. 1.2 and 2.2-2.3)."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from ..frequency import log_frequencies, magnitude_db
+from ..passive import damping_sweep, with_damping_ratio
+from ..plotting import mark_point, new_axes, plot_asymptote, plot_response, thesis_bode_axes
+from ..quarter_car import QuarterCar, QuarterCarParams, passive_asymptotes
+
+_TITLES = {
+    "as": "Fig. 2.3: body acceleration, passive suspension",
+    "sd": "Fig. 2.4: suspension deflection, passive suspension",
+    "td": "Fig. 2.5: tire deflection, passive suspension",
+}
+
+
+def _passive_figure(output: str, car: QuarterCar | None, ax=None):
+    car = car or QuarterCar()
+    ax = new_axes(ax)
+    (f0, f1), _ = ((1e-2, 1e4), None) if output != "td" else ((1e-2, 1e3), None)
+    f = log_frequencies(f0, f1)
+    plot_response(ax, f, car.frequency_response(f)[output], label="passive", color="C0", linewidth=2)
+    (c_low, n_low), (c_high, n_high) = passive_asymptotes(car.params)[output]
+    plot_asymptote(ax, log_frequencies(f0, 0.6), c_low, n_low)
+    plot_asymptote(ax, log_frequencies(40.0, f1), c_high, n_high)
+    for mode in car.modes():
+        ax.axvline(mode.natural_frequency_hz, color="0.6", linewidth=0.8, linestyle=":")
+    thesis_bode_axes(ax, output, title=_TITLES[output])
+    if output == "as":
+        mark_point(ax, car.invariant_frequency_hz, 20 * np.log10(abs(car.invariant_acceleration_response)),
+                   f"invariant point {car.invariant_frequency_hz:.2f} Hz")
+    ax.legend(loc="lower left", fontsize=8)
+    return ax.figure
+
+
+def fig_2_3_body_acceleration(car: QuarterCar | None = None, ax=None):
+    """Fig. 2.3: |H_as| of the passive car (dB against Hz) with its asymptotes (eqs. 2.11-2.12)."""
+    return _passive_figure("as", car, ax)
+
+
+def fig_2_4_suspension_deflection(car: QuarterCar | None = None, ax=None):
+    """Fig. 2.4: |H_sd| of the passive car with its asymptotes (eqs. 2.14-2.15)."""
+    return _passive_figure("sd", car, ax)
+
+
+def fig_2_5_tire_deflection(car: QuarterCar | None = None, ax=None):
+    """Fig. 2.5: |H_td| of the passive car with its asymptotes (eqs. 2.17-2.18)."""
+    return _passive_figure("td", car, ax)
+
+
+def fig_1_2_damping_effect(params: QuarterCarParams | None = None, damping_ratios=(0.1, 0.25, 0.6)):
+    """Fig. 1.2: body acceleration (a) and tire deflection (b) for three dampers.
+
+    Axes as in the thesis' fig. 1.2 (from Chalasani [2]): magnitude per unit road
+    velocity on a log scale against frequency in rad/s.
+    """
+    params = params or QuarterCarParams()
+    w = np.geomspace(1.0, 1000.0, 600)
+    fig, (ax_a, ax_b) = plt.subplots(1, 2, figsize=(11, 4.2), layout="constrained")
+    for zeta, style in zip(damping_ratios, ("--", "-", ":")):
+        car = QuarterCar(with_damping_ratio(params, zeta))
+        r = car.frequency_response(w / (2 * np.pi))
+        label = f"zeta = {zeta:g} (bs = {car.params.suspension_damping:.0f} N s/m)"
+        ax_a.loglog(w, np.abs(r["as"]), style, label=label)
+        ax_b.loglog(w, np.abs(r["td"]), style, label=label)
+    car = QuarterCar(params)
+    ax_a.plot([car.invariant_frequency_rad_s], [abs(car.invariant_acceleration_response)], "o", color="crimson")
+    ax_a.annotate("invariant point", (car.invariant_frequency_rad_s, abs(car.invariant_acceleration_response)),
+                  textcoords="offset points", xytext=(6, 8), fontsize=8, color="crimson")
+    ax_a.set(title="a. body acceleration response", xlabel="frequency (rad/s)",
+             ylabel="|as / road velocity| (1/s)")
+    ax_b.set(title="b. tire deflection response", xlabel="frequency (rad/s)", ylabel="|td / road velocity| (s)")
+    for ax in (ax_a, ax_b):
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Fig. 1.2: effect of damping in a passive suspension")
+    return fig
+
+
+def fig_1_3_rms_tradeoff(params: QuarterCarParams | None = None, stiffness_ratios=(5.0, 10.0, 20.0), ax=None):
+    """Fig. 1.3: rms body acceleration against rms suspension travel as the damper varies.
+
+    One curve per stiffness ratio ``kt/ks`` (the tire is kept, the spring changes),
+    white-noise road velocity, both axes normalized by the thesis' passive car
+    (fig. 2.1). Colour: rms tire deflection, relative to the same car.
+    """
+    params = params or QuarterCarParams()
+    reference = damping_sweep(params, [params.suspension_damping /
+                                       (2 * np.sqrt(params.suspension_stiffness * params.sprung_mass))])
+    ref = {k: v[0] for k, v in reference.rms.items()}
+    ax = new_axes(ax, figsize=(7.5, 5.0))
+    last = None
+    for ratio, marker in zip(stiffness_ratios, ("s", "o", "^")):
+        sweep = damping_sweep(params.replace(suspension_stiffness=params.tire_stiffness / ratio))
+        x, y, c = sweep.rms["sd"] / ref["sd"], sweep.rms["as"] / ref["as"], sweep.rms["td"] / ref["td"]
+        ax.plot(x, y, color="0.5", linewidth=0.8)
+        last = ax.scatter(x, y, c=c, cmap="viridis", vmin=0.95, vmax=1.6, s=10, marker=marker)
+        i = int(np.argmin(y))
+        ax.annotate(f"kt/ks = {ratio:g}\nmin at zeta = {sweep.damping_ratios[i]:.2f}", (x[i], y[i]),
+                    textcoords="offset points", xytext=(8, -20), fontsize=8)
+        for zeta in (0.1, 0.3, 1.0):
+            j = int(np.argmin(abs(sweep.damping_ratios - zeta)))
+            ax.annotate(f"{zeta:g}", (x[j], y[j]), textcoords="offset points", xytext=(-4, 5), fontsize=7)
+    ax.plot([1], [1], "*", color="crimson", markersize=12, label="thesis car (zeta = 0.25, kt/ks = 10)")
+    ax.figure.colorbar(last, ax=ax, label="rms tire deflection / thesis car")
+    ax.set(xscale="log", yscale="log", xlabel="rms suspension travel / thesis car",
+           ylabel="rms body acceleration / thesis car",
+           title="Fig. 1.3: rms trade-off as damping varies (numbers on curves: zeta)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+    return ax.figure
+
+
+def fig_invariant_point(gains: dict, car: QuarterCar | None = None, ax=None):
+    """|H_as| near wheel hop for several control laws ``{label: G}``: all pass through 20 dB at 10.6 Hz."""
+    car = car or QuarterCar()
+    ax = new_axes(ax)
+    f = log_frequencies(1.0, 100.0, 400)
+    for label, gain in gains.items():
+        ax.plot(f, magnitude_db(car.frequency_response(f, gain)["as"]), label=label)
+    mark_point(ax, car.invariant_frequency_hz, 20 * np.log10(abs(car.invariant_acceleration_response)),
+               f"{car.invariant_frequency_hz:.2f} Hz, 20 dB")
+    ax.set(xscale="log", xlim=(1, 100), ylim=(-20, 50), xlabel="frequency (Hz)",
+           ylabel="body acceleration / road velocity (dB)",
+           title="The invariant point of the acceleration response (sec. 2.3)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return ax.figure
+
+
+def fig_parameter_comparison(variants: dict, axes=None):
+    """The three passive responses for several parameter sets ``{label: QuarterCarParams}``.
+
+    The static companion of :func:`suspension_lib.widgets.passive_explorer`: the
+    explorer redraws this figure as its sliders move.
+    """
+    if axes is None:
+        fig, axes = plt.subplots(1, 3, figsize=(13, 3.9), layout="constrained")
+    f = log_frequencies(0.1, 100.0, 150)
+    for (label, params), color in zip(variants.items(), plt.rcParams["axes.prop_cycle"].by_key()["color"]):
+        car = QuarterCar(params)
+        r = car.frequency_response(f)
+        for ax, output in zip(axes, ("as", "sd", "td")):
+            ax.plot(f, magnitude_db(r[output]), color=color, label=label)
+    for ax, output in zip(axes, ("as", "sd", "td")):
+        ax.set(xscale="log", xlim=(0.1, 100), xlabel="frequency (Hz)", title=output)
+        ax.set_ylabel(f"{output} / road velocity (dB)")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    return axes[0].figure

@@ -1,0 +1,80 @@
+"""Passive-suspension trade-offs: damping and stiffness families (thesis sec. 1.2, figs. 1.2-1.3).
+
+The thesis shows these trade-offs with figures taken from Chalasani [2]; here
+they are recomputed for the thesis' own quarter car (fig. 2.1), with a white-noise
+road *velocity* as the random input (the usual idealisation of a road whose
+elevation spectrum falls as 1/frequency^2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import finite_array, positive_finite
+from .covariance import white_noise_rms
+from .quarter_car import QuarterCar, QuarterCarParams
+
+
+def damping_ratio(params: QuarterCarParams) -> float:
+    """Body-mode damping ratio of the suspension alone, ``bs / (2 sqrt(ks ms))``."""
+    return params.suspension_damping / (2.0 * np.sqrt(params.suspension_stiffness * params.sprung_mass))
+
+
+def with_damping_ratio(params: QuarterCarParams, zeta: float) -> QuarterCarParams:
+    """A copy of ``params`` whose damper gives the body-mode damping ratio ``zeta``."""
+    zeta = positive_finite("zeta", zeta)
+    return params.replace(suspension_damping=2.0 * zeta * np.sqrt(params.suspension_stiffness * params.sprung_mass))
+
+
+@dataclass(frozen=True)
+class DampingSweep:
+    """Rms responses of the passive car over a range of dampers.
+
+    Attributes
+    ----------
+    damping_ratios : numpy.ndarray, shape (k,)
+        ``bs / (2 sqrt(ks ms))`` for each damper.
+    suspension_damping : numpy.ndarray, shape (k,)
+        The dampers ``bs`` (N s/m).
+    rms : dict
+        ``{"as", "sd", "td"}`` -> arrays of shape (k,), per unit road-velocity
+        intensity: (m/s^2), m and m per sqrt(m^2/s).
+    params : QuarterCarParams
+        The car the sweep started from (its damper is replaced).
+    """
+
+    damping_ratios: np.ndarray
+    suspension_damping: np.ndarray
+    rms: dict
+    params: QuarterCarParams
+
+    def optimum(self, output: str) -> tuple[float, float]:
+        """``(damping ratio, rms)`` where ``output``'s rms is smallest on the sweep."""
+        i = int(np.argmin(self.rms[output]))
+        return float(self.damping_ratios[i]), float(self.rms[output][i])
+
+
+def damping_sweep(params: QuarterCarParams | None = None, damping_ratios=None,
+                  road_velocity_intensity: float = 1.0) -> DampingSweep:
+    """Rms body acceleration, suspension and tire deflection as the damper varies.
+
+    Parameters
+    ----------
+    params : QuarterCarParams, optional
+        The car (thesis' fig. 2.1 by default); only its damper is varied.
+    damping_ratios : array_like, shape (k,), optional
+        Body-mode damping ratios to evaluate (default 0.05 to 2, log-spaced, 120 points).
+    road_velocity_intensity : float
+        Intensity of the white-noise road velocity, m^2/s (two-sided spectral density).
+    """
+    params = params or QuarterCarParams()
+    zetas = np.geomspace(0.05, 2.0, 120) if damping_ratios is None else finite_array(
+        "damping_ratios", damping_ratios, (None,))
+    if np.any(zetas <= 0):
+        raise ValueError("damping_ratios must be > 0")
+    cars = [QuarterCar(with_damping_ratio(params, z)) for z in zetas]
+    rows = [white_noise_rms(car.closed_loop(), road_velocity_intensity) for car in cars]
+    rms = {name: np.array([r[name] for r in rows]) for name in QuarterCar.output_names}
+    return DampingSweep(zetas, np.array([c.params.suspension_damping for c in cars]), rms, params)

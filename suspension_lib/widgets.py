@@ -1,0 +1,59 @@
+"""ipywidgets explorers used by the chapters (they run in Jupyter, not in the static HTML).
+
+Each explorer redraws a figure function of :mod:`suspension_lib.figures`, so the
+chapter can show the same figure statically beside it.
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+
+from .figures.passive import fig_parameter_comparison
+from .passive import damping_ratio
+from .quarter_car import QuarterCar, QuarterCarParams
+
+
+def _log_slider(description: str, value: float, low: float, high: float, unit: str):
+    import ipywidgets as widgets
+
+    import math
+
+    return widgets.FloatLogSlider(value=value, base=10, min=math.log10(low), max=math.log10(high), step=0.01,
+                                  description=description, readout_format=".3g",
+                                  style={"description_width": "170px"}, layout={"width": "520px"},
+                                  tooltip=unit)
+
+
+def passive_explorer(params: QuarterCarParams | None = None):
+    """Sliders for the five quarter-car parameters; redraws the three responses and the modes.
+
+    The thesis car (fig. 2.1) stays drawn as the reference.
+    """
+    import ipywidgets as widgets
+    from IPython.display import display
+
+    base = params or QuarterCarParams()
+    sliders = {
+        "sprung_mass": _log_slider("sprung mass (kg)", base.sprung_mass, 100, 1000, "kg"),
+        "unsprung_mass": _log_slider("unsprung mass (kg)", base.unsprung_mass, 10, 150, "kg"),
+        "suspension_damping": _log_slider("damping (N s/m)", base.suspension_damping, 100, 10000, "N s/m"),
+        "suspension_stiffness": _log_slider("suspension k (N/m)", base.suspension_stiffness, 2000, 100000, "N/m"),
+        "tire_stiffness": _log_slider("tire k (N/m)", base.tire_stiffness, 40000, 1000000, "N/m"),
+    }
+    text = widgets.HTML()
+
+    def redraw(**values):
+        changed = QuarterCarParams(**values)
+        fig_parameter_comparison({"thesis car": base, "your car": changed})
+        plt.show()
+        rows = "".join(f"<li>{m.label}: {m.natural_frequency_hz:.3g} Hz, damping ratio {m.damping_ratio:.3g}</li>"
+                       for m in QuarterCar(changed).modes())
+        car = QuarterCar(changed)
+        text.value = (f"<ul>{rows}<li>invariant point {car.invariant_frequency_hz:.3g} Hz, "
+                      f"|H_as| = {abs(car.invariant_acceleration_response):.3g} 1/s</li>"
+                      f"<li>body-mode damping ratio of the damper alone: {damping_ratio(changed):.3g}</li></ul>")
+
+    out = widgets.interactive_output(redraw, sliders)
+    box = widgets.VBox([*sliders.values(), text, out])
+    display(box)
+    return box
