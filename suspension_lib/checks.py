@@ -247,3 +247,28 @@ def status_totals(chapters: list[dict]) -> dict[str, int]:
         for r in data["records"]:
             totals[r["status"]] += 1
     return totals
+
+
+def chapters_in_toc(toc_path: str | Path) -> list[str]:
+    """Document names (without folder) of the chapter notebooks listed in a Jupyter Book ``_toc.yml``.
+
+    Only files under ``chapters/`` count; the order is the book's.
+    """
+    import yaml
+
+    toc = yaml.safe_load(Path(toc_path).read_text())
+    found = []
+
+    def walk(node):
+        if isinstance(node, dict):
+            file = node.get("file")
+            if isinstance(file, str) and file.startswith("chapters/"):
+                found.append(file.split("/", 1)[1].removesuffix(".ipynb"))
+            for value in node.values():
+                walk(value)
+        elif isinstance(node, list):
+            for item in node:
+                walk(item)
+
+    walk(toc)
+    return found

@@ -328,3 +328,24 @@ def transmission_zeros(A, B, C, D) -> np.ndarray:
     values = scipy.linalg.eigvals(M, N)
     finite = values[np.isfinite(values) & (np.abs(values) < 1e12)]
     return np.array(sorted(finite, key=lambda z: (round(z.imag, 9), round(z.real, 9))))
+
+
+def random_stabilizing_gains(car: QuarterCar, count: int, seed: int = 0,
+                             scale=(2e4, 2e3, 5e4, 1e3)) -> list[np.ndarray]:
+    """``count`` random state-feedback gains that keep ``car`` stable (seeded).
+
+    Each gain ``[g1, g2, g3, g4]`` is drawn uniformly in ``[-s_i / 4, s_i]`` for the
+    scales ``s`` (N/m, N s/m, N/m, N s/m); unstable draws are rejected.
+    """
+    if count < 1:
+        raise ValueError(f"count must be >= 1, got {count}")
+    rng = np.random.default_rng(seed)
+    scale = np.asarray(scale, dtype=float)
+    gains = []
+    for _ in range(1000 * count):
+        gain = rng.uniform(-scale / 4, scale)
+        if state_feedback(car, gain).is_stable:
+            gains.append(gain)
+            if len(gains) == count:
+                return gains
+    raise RuntimeError("could not draw enough stabilizing gains; reduce scale")

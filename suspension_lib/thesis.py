@@ -166,6 +166,10 @@ CLAIMS: dict[str, ThesisClaim] = {
                     "indicating an improvement in vibration isolation. However, a soft suspension results "
                     "in large suspension stroke (fig. 1.3).",
                     "sec. 1.2, p. 11"),
+        ThesisClaim("quarter_car.zeros_on_imaginary_axis",
+                    "The transfer function from u to as has zeros at 0, 0, +-j sqrt(kt/mu); from u to td two "
+                    "zeros at 0. All of the zeros lie on the imaginary axis (eqs. 2.7-2.9).",
+                    "sec. 2.2, p. 23"),
         ThesisClaim("quarter_car.asymptotes_as",
                     "H_as(s) -> s as s -> 0 (eq. 2.11) and H_as(s) -> kt bs / (mu ms s^2) as s -> inf (eq. 2.12).",
                     "sec. 2.2, eqs. 2.11-2.12, p. 24"),

@@ -151,3 +151,45 @@ def fig_parameter_comparison(variants: dict, axes=None):
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=8)
     return axes[0].figure
+
+
+def fig_2_1_quarter_car_model(params: QuarterCarParams | None = None, ax=None):
+    """Fig. 2.1: the quarter-car model (sprung and unsprung mass, spring, damper, actuator, tire)."""
+    from matplotlib.patches import FancyArrowPatch, Rectangle
+
+    params = params or QuarterCarParams()
+    ax = new_axes(ax, figsize=(5.2, 5.6))
+
+    def spring(x, y0, y1, label):
+        t = np.linspace(0, 1, 13)
+        xs = x + np.where(np.arange(13) % 2 == 0, 0, 0.12) * ((np.arange(13) > 0) & (np.arange(13) < 12))
+        xs = np.where((np.arange(13) % 4) == 3, x - 0.12, xs)
+        ax.plot(xs, y0 + (y1 - y0) * t, color="k", linewidth=1.2)
+        ax.text(x - 0.2, (y0 + y1) / 2, label, ha="right", va="center", fontsize=9)
+
+    def damper(x, y0, y1, label):
+        ym = (y0 + y1) / 2
+        ax.plot([x, x], [y0, ym - 0.05], color="k")
+        ax.plot([x - 0.1, x - 0.1, x + 0.1, x + 0.1], [ym + 0.12, ym - 0.12, ym - 0.12, ym + 0.12], color="k")
+        ax.plot([x - 0.07, x + 0.07], [ym, ym], color="k", linewidth=2)
+        ax.plot([x, x], [ym, y1], color="k")
+        ax.text(x + 0.16, ym, label, ha="left", va="center", fontsize=9)
+
+    ax.add_patch(Rectangle((0.2, 2.6), 1.9, 0.7, facecolor="#cfe0f3", edgecolor="k"))
+    ax.text(1.15, 2.95, f"sprung mass  ms = {params.sprung_mass:g} kg", ha="center", va="center", fontsize=9)
+    ax.add_patch(Rectangle((0.6, 1.2), 1.1, 0.5, facecolor="#f3dccf", edgecolor="k"))
+    ax.text(1.15, 1.45, f"mu = {params.unsprung_mass:g} kg", ha="center", va="center", fontsize=9)
+    spring(0.75, 1.7, 2.6, f"ks = {params.suspension_stiffness:g} N/m")
+    damper(1.15, 1.7, 2.6, "")
+    ax.text(1.15, 2.5, f"bs = {params.suspension_damping:g}", ha="center", fontsize=7)
+    ax.add_patch(FancyArrowPatch((1.65, 1.75), (1.65, 2.55), arrowstyle="<->", mutation_scale=12, color="C3"))
+    ax.text(1.72, 2.15, "actuator u", color="C3", fontsize=9, va="center")
+    spring(1.15, 0.3, 1.2, f"kt = {params.tire_stiffness:g} N/m")
+    ax.plot([0.4, 1.9], [0.3, 0.3], color="0.3", linewidth=3)
+    ax.text(1.15, 0.12, "road  z0 (input: road velocity z0')", ha="center", fontsize=9)
+    for y, name in ((2.95, "zs"), (1.45, "zu")):
+        ax.annotate("", (2.45, y + 0.3), (2.45, y), arrowprops={"arrowstyle": "->"})
+        ax.text(2.5, y + 0.15, name, fontsize=9)
+    ax.set(xlim=(-0.9, 3.0), ylim=(0, 3.5), aspect="equal", title="Fig. 2.1: quarter-car model")
+    ax.axis("off")
+    return ax.figure

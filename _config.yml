@@ -1,0 +1,51 @@
+# Jupyter Book 1 configuration (Sphinx). Build: `make book`; strict check: `make test`.
+title: Active Suspension Control
+author: The Active Suspension Control course, after C. Yue (MIT, 1988)
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [.pytest_cache, .venv, README.md, "**/_checks", .hypothesis, _build, bench, tests]
+
+execute:
+  execute_notebooks: force    # every notebook runs on every build: the book checks itself
+  timeout: 300
+  allow_errors: false
+  raise_on_error: true        # a failing cell fails the build
+  stderr_output: show
+  run_in_temp: false          # chapters write their check records next to themselves
+
+parse:
+  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
+
+bibtex_bibfiles:
+  - book/references.bib
+
+html:
+  use_issues_button: false
+  use_repository_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+latex:
+  latex_documents:
+    targetname: book.tex
+
+sphinx:
+  local_extensions:
+    scorecard_last: book/_ext
+  extra_extensions:
+    - sphinx-mathjax-offline   # (module name has hyphens) MathJax served from the built book, not a CDN
+  config:
+    nb_execution_show_tb: true
+    nb_render_markdown_format: myst   # so that generated Markdown tables render
+    html_show_copyright: false
+    html_last_updated_fmt: ""
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    html_theme_options:
+      use_download_button: true
+      show_toc_level: 2
