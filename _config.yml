@@ -43,6 +43,7 @@ sphinx:
   config:
     nb_execution_show_tb: true
     nb_render_markdown_format: myst   # so that generated Markdown tables render
+    nb_ipywidgets_js: {}              # no widget JS from a CDN: widgets need a kernel (static figures beside them)
     html_show_copyright: false
     html_last_updated_fmt: ""
     suppress_warnings: ["mystnb.unknown_mime_type"]
