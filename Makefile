@@ -33,7 +33,7 @@ unit: $(STAMP)
 	$(BIN)/python -m pytest tests --ignore=tests/browser -q
 
 notebooks: $(STAMP)
-	$(BIN)/python -m pytest --nbval-lax --nbval-current-env -p no:randomly chapters -q
+	$(BIN)/python -m pytest --nbval-lax --nbval-current-env chapters -q
 
 book-strict: $(STAMP)
 	rm -rf _build/html _build/.doctrees
