@@ -8,7 +8,7 @@ exclude_patterns: [.pytest_cache, .venv, README.md, "**/_checks", .hypothesis, _
 
 execute:
   execute_notebooks: force    # every notebook runs on every build: the book checks itself
-  timeout: 300
+  timeout: 120                # per cell; a hung kernel fails fast
   allow_errors: false
   raise_on_error: true        # a failing cell fails the build
   stderr_output: show
