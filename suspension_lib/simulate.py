@@ -1,0 +1,156 @@
+"""Time-domain simulation of the quarter car with active, semi-active and passive force laws.
+
+The suspension is linear except for the device: the passive spring and damper are in ``A``; in parallel
+acts a force ``f`` chosen each step by a *device law* from the commanded force ``u_cmd``:
+
+* ``"active"``: ``f = u_cmd`` (an ideal actuator);
+* ``"semi_active"``: ``f = u_cmd`` while that dissipates, ``u_cmd dv < 0`` with ``dv = zs' - zu'``,
+  and ``f = 0`` otherwise (a controllable damper cannot deliver power);
+* ``"passive"``: ``f = 0``.
+
+The linear part is discretised exactly for inputs held over each step (zero-order hold, step ``dt``); the
+device decides from the state at the start of the step. Controllers: a full-state gain ``G``
+(``u_cmd = -G x``) or an LQG design, whose estimator is fed the *applied* force ``f`` (the device's force
+is known), so that the estimate stays right when the device clips.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from ._validation import finite_array, positive_finite
+
+DEVICES = ("active", "semi_active", "passive", "on_off_skyhook")
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """Result of :func:`simulate`.
+
+    Attributes
+    ----------
+    time : numpy.ndarray, shape (N,)
+        Seconds.
+    outputs : dict
+        ``"as"``, ``"sd"``, ``"td"`` (m/s^2, m, m), ``"force"`` (applied, N), ``"command"`` (N),
+        ``"power"`` (actuator power into the masses ``f dv``, W), each shape (N,).
+    device : str
+    """
+
+    time: np.ndarray
+    outputs: dict
+    device: str
+
+    def rms(self, name: str, skip: float = 0.0) -> float:
+        """Rms of an output after ``skip`` seconds (to drop the start-up transient)."""
+        keep = self.time >= skip
+        return float(np.sqrt(np.mean(self.outputs[name][keep] ** 2)))
+
+    def peak(self, name: str, skip: float = 0.0) -> float:
+        """Largest absolute value of an output after ``skip`` seconds."""
+        keep = self.time >= skip
+        return float(np.max(np.abs(self.outputs[name][keep])))
+
+
+def _zoh(A, B, dt):
+    n, m = A.shape[0], B.shape[1]
+    M = np.zeros((n + m, n + m))
+    M[:n, :n], M[:n, n:] = A, B
+    E = scipy.linalg.expm(M * dt)
+    return E[:n, :n], E[:n, n:]
+
+
+def simulate(car, road_velocity, dt: float, *, gain=None, lqg=None, device: str = "active",
+             skyhook_on: float = 3000.0, skyhook_off: float = 0.0) -> Simulation:
+    """Simulate the quarter car driven by a sampled road velocity.
+
+    Parameters
+    ----------
+    car : QuarterCar
+    road_velocity : array_like, shape (N,)
+        Road velocity ``z0'`` (m/s), held constant over each step.
+    dt : float
+        Step (s), > 0.
+    gain : array_like, shape (4,), optional
+        Full-state feedback ``u_cmd = -G x``.
+    lqg : LQGDesign, optional
+        Observer-based compensator (instead of ``gain``).
+    device : {"active", "semi_active", "passive", "on_off_skyhook"}
+        How the commanded force becomes the applied one (module docstring). ``"on_off_skyhook"``
+        (Karnopp's classical semi-active law) ignores the controller: its damper force is
+        ``-skyhook_on * dv`` while ``zs' dv > 0`` and ``-skyhook_off * dv`` otherwise, added to the
+        passive damper.
+    """
+    if device not in DEVICES:
+        raise ValueError(f"device must be one of {DEVICES}, got {device!r}")
+    dt = positive_finite("dt", dt)
+    w = finite_array("road_velocity", road_velocity, (None,))
+    if gain is not None and lqg is not None:
+        raise ValueError("give either gain or lqg, not both")
+    if device in ("active", "semi_active") and gain is None and lqg is None:
+        raise ValueError(f"device {device!r} needs a controller: gain or lqg")
+    A, B, L, C, D = car.A, car.B, car.L, car.C, car.D
+    Ad, Bd = _zoh(A, np.hstack([B, L]), dt)
+    if gain is not None:
+        G = finite_array("gain", np.asarray(gain, float).reshape(1, -1), (1, 4))
+    if lqg is not None:
+        Cm, H, G = lqg.measurement, lqg.filter_gain, lqg.gain
+        Ae, Be = _zoh(A - H @ Cm, np.hstack([B, H]), dt)  # estimator fed [applied force, measurement]
+        xhat = np.zeros(4)
+    n_steps = w.size
+    x = np.zeros(4)
+    out = {k: np.empty(n_steps) for k in ("as", "sd", "td", "force", "command", "power")}
+    for k in range(n_steps):
+        dv = x[1] - x[3]
+        if device == "on_off_skyhook":
+            coefficient = skyhook_on if x[1] * dv > 0 else skyhook_off
+            command = force = -coefficient * dv
+        else:
+            if gain is not None:
+                command = float(-(G @ x)[0])
+            elif lqg is not None:
+                command = float(-(G @ xhat)[0])
+            else:
+                command = 0.0
+            if device == "active":
+                force = command
+            elif device == "semi_active":
+                force = command if command * dv < 0 else 0.0
+            else:
+                force = 0.0
+        y = C @ x + D[:, 0] * force
+        out["as"][k], out["sd"][k], out["td"][k] = y
+        out["force"][k], out["command"][k], out["power"][k] = force, command, force * dv
+        if lqg is not None:
+            xhat = Ae @ xhat + Be @ np.array([force, float((Cm @ x)[0])])
+        x = Ad @ x + Bd @ np.array([force, w[k]])
+    return Simulation(np.arange(n_steps) * dt, out, device)
+
+
+def white_road_velocity(intensity: float, duration: float, dt: float, seed: int) -> np.ndarray:
+    """Samples of a white-noise road velocity of intensity ``q`` (m^2/s) held over steps ``dt``.
+
+    Each sample has variance ``q / dt`` so that the held signal has the two-sided spectral density ``q``
+    at frequencies well below ``1 / dt``. Seeded: the same ``seed`` gives the same road.
+    """
+    q = positive_finite("intensity", intensity)
+    n = int(round(positive_finite("duration", duration) / positive_finite("dt", dt)))
+    return np.random.default_rng(seed).normal(0.0, np.sqrt(q / dt), n)
+
+
+def iso8608_road_velocity_intensity(road_class: str = "C", speed_m_s: float = 20.0) -> float:
+    """White road-velocity intensity ``q`` (m^2/s) equivalent to an ISO 8608 class at a speed.
+
+    ISO 8608 gives the displacement spectral density ``Gd(n) = Gd(n0) (n / n0)^-2`` with ``n0 = 0.1``
+    cycle/m; the road velocity at speed ``V`` then has the one-sided spectral density
+    ``(2 pi n0)^2 Gd(n0) V`` per Hz, flat, i.e. the two-sided intensity ``q = 2 pi^2 n0^2 Gd(n0) V``.
+    Class centres ``Gd(n0)``: A 16e-6, B 64e-6, C 256e-6, D 1024e-6, E 4096e-6 m^3.
+    """
+    centres = {"A": 16e-6, "B": 64e-6, "C": 256e-6, "D": 1024e-6, "E": 4096e-6}
+    if road_class not in centres:
+        raise ValueError(f"road_class must be one of {sorted(centres)}, got {road_class!r}")
+    v = positive_finite("speed_m_s", speed_m_s)
+    return 2 * np.pi ** 2 * 0.1 ** 2 * centres[road_class] * v
