@@ -4,6 +4,10 @@ parts:
   - caption: The quarter car (thesis chapter 2)
     chapters:
       - file: chapters/01_passive_quarter_car
+      - file: chapters/02_lqr
+      - file: chapters/03_velocity_feedback
+      - file: chapters/04_lqg_ltr
+      - file: chapters/05_comparison_semi_active
   - caption: Reference
     chapters:
       - file: book/notation

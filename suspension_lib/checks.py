@@ -160,7 +160,7 @@ class Scorecard:
             raise ThesisCheckFailed(
                 f"{record.key} ({record.source}): thesis {record.thesis}, reproduced {record.reproduced}, "
                 f"difference {record.difference}, tolerance {record.tolerance}: status {record.status}, "
-                f"expected {expect}"
+                f"expected {expect}" + (f" [{record.note}]" if record.note else "")
             )
         self.records.append(record)
         return record

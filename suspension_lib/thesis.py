@@ -134,6 +134,51 @@ VALUES: dict[str, ThesisValue] = _values(
                 "frequency sqrt(kt/mu)/(2 pi) of the invariant point of H_as"),
     ThesisValue("quarter_car.invariant_gain_db", "20", "dB", "sec. 2.3, p. 30",
                 "gain of H_as at the invariant point, for every control law"),
+    # Section 2.4.1, the LQR (pp. 33-38).
+    ThesisValue("lqr.slope_as_high", "-20", "dB/dec", "sec. 2.4.1, eq. 2.35, p. 34",
+                "high-frequency slope of H_as under the LQR (the zero from g3)"),
+    ThesisValue("lqr.slope_as_low", "20", "dB/dec", "sec. 2.4.1, eq. 2.35, p. 34",
+                "low-frequency slope of H_as under the LQR (unchanged)"),
+    ThesisValue("lqr.invariant_gain_db", "20", "dB", "sec. 2.4.1, fig. 2.8, p. 34",
+                "gain of H_as at 10.6 Hz under the LQR, for every p"),
+    ThesisValue("lqr.slope_sd_low", "0", "dB/dec", "sec. 2.4.1, eq. 2.37, p. 36",
+                "low-frequency slope of H_sd under the LQR (a constant gain)"),
+    ThesisValue("lqr.slope_sd_high", "-60", "dB/dec", "sec. 2.4.1, eq. 2.38, p. 36",
+                "high-frequency slope of H_sd under the LQR (as passive)"),
+    ThesisValue("lqr.slope_td_low", "20", "dB/dec", "sec. 2.4.1, eq. 2.40, p. 36",
+                "low-frequency slope of H_td under the LQR (as passive)"),
+    ThesisValue("lqr.slope_td_high", "-20", "dB/dec", "sec. 2.4.1, eq. 2.41, p. 36",
+                "high-frequency slope of H_td under the LQR (as passive)"),
+    ThesisValue("lqr.slope_as_high_g3_zero", "-40", "dB/dec", "sec. 2.4.1, fig. 2.12, p. 38",
+                "high-frequency slope of H_as with the LQR gain and g3 = 0"),
+    # Section 2.4.2, sprung-mass velocity feedback (pp. 38-45).
+    ThesisValue("velocity.slope_as_high", "-40", "dB/dec", "sec. 2.4.2, p. 42",
+                "high-frequency slope of H_as under sprung-mass velocity feedback"),
+    ThesisValue("velocity.invariant_gain_db", "20", "dB", "sec. 2.6, p. 57",
+                "gain of H_as at 10.6 Hz under velocity feedback"),
+    # Section 2.5, LQG (pp. 46-52) and the compensator printed in sec. 2.6 (p. 62).
+    ThesisValue("lqg.slope_as_low", "20", "dB/dec", "sec. 2.5.1, eq. 2.52, p. 49",
+                "low-frequency slope of H_as under any dynamic compensator"),
+    ThesisValue("lqg.slope_as_high", "-40", "dB/dec", "sec. 2.5.1, eq. 2.52, p. 49",
+                "high-frequency slope of H_as under any dynamic compensator"),
+    ThesisValue("lqg.slope_sd_low_sd_feedback", "20", "dB/dec", "sec. 2.5.2, p. 50",
+                "low-frequency slope of H_sd with the LQG measuring sd"),
+    ThesisValue("lqg.slope_sd_low_velocity_feedback", "0", "dB/dec", "sec. 2.5.2, p. 50",
+                "low-frequency slope of H_sd with the LQG measuring sprung velocity (constant gain)"),
+    ThesisValue("lqg.K_num_s3", "-1.7e7", "", "sec. 2.6, p. 58", "K(s), sd measured, p = 1e-5, mu = 1e-6: numerator s^3"),
+    ThesisValue("lqg.K_num_s2", "-1.7e9", "", "sec. 2.6, p. 58", "K(s) numerator s^2"),
+    ThesisValue("lqg.K_num_s1", "-4.4e10", "", "sec. 2.6, p. 58", "K(s) numerator s^1"),
+    ThesisValue("lqg.K_num_s0", "-2.3e11", "", "sec. 2.6, p. 58", "K(s) numerator s^0"),
+    ThesisValue("lqg.K_den_s3", "302", "", "sec. 2.6, p. 58", "K(s) monic denominator s^3"),
+    ThesisValue("lqg.K_den_s2", "5e5", "", "sec. 2.6, p. 58", "K(s) denominator s^2"),
+    ThesisValue("lqg.K_den_s1", "4.3e6", "", "sec. 2.6, p. 58", "K(s) denominator s^1"),
+    ThesisValue("lqg.K_den_s0", "-1.4e7", "", "sec. 2.6, p. 58", "K(s) denominator s^0"),
+    # Section 2.7, semi-active power bands (p. 66), LQG measuring sd, p = 1e-4, mu = 1e-6 (fig. 2.26).
+    ThesisValue("semi_active.lqg_band1_start_hz", "0.7", "Hz", "sec. 2.7, fig. 2.26, p. 60",
+                "LQG (sd, p = 1e-4, mu = 1e-6): start of the first band with P > 0 (thesis' convention)"),
+    ThesisValue("semi_active.lqg_band1_end_hz", "9", "Hz", "sec. 2.7, fig. 2.26, p. 60", "end of the first band with P > 0"),
+    ThesisValue("semi_active.lqg_band2_start_hz", "12", "Hz", "sec. 2.7, fig. 2.26, p. 60", "start of the second band with P > 0"),
+    ThesisValue("semi_active.lqg_band2_end_hz", "32", "Hz", "sec. 2.7, fig. 2.26, p. 60", "end of the second band with P > 0"),
 )
 
 CLAIMS: dict[str, ThesisClaim] = {
@@ -181,6 +226,105 @@ CLAIMS: dict[str, ThesisClaim] = {
                     "H_td(s) -> -(ms + mu) s / kt as s -> 0 (eq. 2.17) and H_td(s) -> -1/s as s -> inf "
                     "(eq. 2.18; signs as reconstructed).",
                     "sec. 2.2, eqs. 2.17-2.18, p. 27"),
+        # Section 2.4.1, the LQR.
+        ThesisClaim("lqr.characteristic_polynomial",
+                    "The closed-loop characteristic polynomial is d(s) = mu ms s^4 + ((bs + g2) mu + (bs - g4) ms) s^3 "
+                    "+ ((ks + g1) mu + (kt + ks + g1 - g3) ms) s^2 + (bs + g2) kt s + (ks + g1) kt (eq. 2.32).",
+                    "sec. 2.4.1, p. 33"),
+        ThesisClaim("lqr.root_locus",
+                    "As p is decreased, the poles of the sprung mass mode move away from the imaginary axis and become "
+                    "faster and more damped, whereas those of the wheel-hop mode move towards the imaginary axis and "
+                    "become slower and less damped (fig. 2.7).",
+                    "sec. 2.4.1, pp. 33-34"),
+        ThesisClaim("lqr.isolation",
+                    "Isolation is improved at the first peak but unchanged at the second peak ... Isolation is "
+                    "deteriorated at high frequencies because of the additional zero (fig. 2.8).",
+                    "sec. 2.4.1, p. 34"),
+        ThesisClaim("lqr.asymptote_as_high",
+                    "lim_{s->inf} H_as(s) = g3 / (ms s): the roll-off is -20 dB/dec, caused by the tire-deflection "
+                    "gain g3 (eq. 2.35).",
+                    "sec. 2.4.1, p. 34"),
+        ThesisClaim("lqr.sd_low_frequency_gain",
+                    "The low-frequency gain of H_sd stays constant at -(g2 + g4)/(ks + g1) (eq. 2.37): the "
+                    "suspension deflection is amplified up to the sprung mass mode, more as more control is used "
+                    "(fig. 2.9).",
+                    "sec. 2.4.1, p. 36"),
+        ThesisClaim("lqr.wheel_hop_amplification",
+                    "Suspension and tire deflection peaks at the wheel-hop frequency are amplified as p is decreased "
+                    "(figs. 2.9, 2.10); the first peak of tire deflection is reduced.",
+                    "sec. 2.4.1, pp. 36-38"),
+        ThesisClaim("lqr.no_amplification_p1e-4",
+                    "Deterioration at the second peaks can be avoided if p is increased to 1e-4, in which case there "
+                    "is almost no improvement at the first peaks (fig. 2.11).",
+                    "sec. 2.4.1, p. 38"),
+        ThesisClaim("lqr.g3_zero",
+                    "With g3 forced to zero the roll-off at high frequencies remains at -40 dB/dec so that the "
+                    "cross-over between active and passive designs disappears ... it is possible to improve body "
+                    "isolation at all frequencies (fig. 2.12).",
+                    "sec. 2.4.1, p. 38"),
+        # Section 2.4.2, velocity feedback.
+        ThesisClaim("velocity.root_locus",
+                    "The poles of the wheel-hop mode move away from the imaginary axis very slowly ... They remain at "
+                    "approximately the same locations at a feedback gain of 2000 (fig. 2.13).",
+                    "sec. 2.4.2, pp. 38-42"),
+        ThesisClaim("velocity.sd_low_frequency_gain",
+                    "The low-frequency gain of suspension deflection is constant and, from eq. 2.37, lower than that "
+                    "in the LQR for the same value of g2, since g4 is zero.",
+                    "sec. 2.4.2, p. 42"),
+        ThesisClaim("velocity.resonance_improvement",
+                    "There is significant improvement in isolation and road-holding at the sprung mass resonance "
+                    "frequency when the gain is increased (figs. 2.14-2.16).",
+                    "sec. 2.4.2, p. 42"),
+        # Section 2.5, LQG.
+        ThesisClaim("lqg.separation",
+                    "The closed-loop poles are the poles of [A - BG] (the LQR loop) and those of [A - HCm] (the "
+                    "Kalman filter loop) (eqs. 2.49-2.50).",
+                    "sec. 2.5.1, p. 48"),
+        ThesisClaim("lqg.invariant_point",
+                    "The invariant gain at 10.6 Hz is unchanged [by the LQG compensators] (figs. 2.18, 2.21).",
+                    "sec. 2.5.2, p. 49"),
+        ThesisClaim("lqg.mu_effect",
+                    "Decreasing mu improves the isolation at high frequencies without deterioration of the second "
+                    "peaks, whereas decreasing p results in undesirable amplification at the unsprung mass frequency "
+                    "(figs. 2.18-2.23).",
+                    "sec. 2.5.2, p. 50"),
+        ThesisClaim("lqg.printed_compensator_stable",
+                    "The printed compensator K(s) (sd measured, p = 1e-5, mu = 1e-6) is the LQG compensator of "
+                    "figs. 2.21a-2.23a, which give a stable closed loop.",
+                    "sec. 2.6, p. 58"),
+        ThesisClaim("ltr.recovery_fails",
+                    "The system in this study is non-minimum phase, which causes problems in complete loop recovery.",
+                    "sec. 2.5.1, p. 48"),
+        # Section 2.6, comparison.
+        ThesisClaim("comparison.isolation_order",
+                    "At the same value of p, the LQR gives the most improvement in isolation, followed by the LQG "
+                    "compensator with sprung mass velocity feedback, and that with suspension deflection feedback.",
+                    "sec. 2.6, p. 57"),
+        ThesisClaim("comparison.velocity_keeps_second_peaks",
+                    "The only design that can maintain the second peaks in their passive shape is sprung mass "
+                    "velocity feedback by constant gain.",
+                    "sec. 2.6, p. 57"),
+        ThesisClaim("comparison.sd_low_frequency",
+                    "[The LQG with suspension deflection feedback] is the only design in which the suspension "
+                    "deflection gain at low frequencies increases at 20 dB/dec.",
+                    "sec. 2.6, p. 58"),
+        # Section 2.7, semi-active.
+        ThesisClaim("semi_active.lqr_velocity_bands",
+                    "Semi-active control can be applied to the LQR and absolute velocity feedback designs at all "
+                    "frequencies except for a narrow band at the unsprung mass frequency (figs. 2.24, 2.25).",
+                    "sec. 2.7, p. 60"),
+        ThesisClaim("semi_active.power_at_modes",
+                    "Power is positive at the sprung mass frequency but negative at the unsprung mass frequency for "
+                    "all three designs.",
+                    "sec. 2.7, p. 60"),
+        ThesisClaim("semi_active.lqg_below_passive",
+                    "This semi-active LQG design is able to improve isolation without increasing suspension and tire "
+                    "deflection above the passive response at all frequencies (fig. 2.26).",
+                    "sec. 2.7, p. 61"),
+        ThesisClaim("semi_active.approaches_active",
+                    "The active damper ... is shown to have performance superior to the conventional damper and which "
+                    "approaches that of a fully-active system.",
+                    "sec. 2.7, p. 59"),
         ThesisClaim("quarter_car.invariant_point",
                     "There is an invariant point in the acceleration transfer function at 10.6 Hz where the "
                     "gain is always 20 dB, ... no matter what the suspension stiffness and damping are, and "

@@ -57,3 +57,45 @@ def passive_explorer(params: QuarterCarParams | None = None):
     box = widgets.VBox([*sliders.values(), text, out])
     display(box)
     return box
+
+
+def _explorer(figure, controls: dict):
+    """Redraw ``figure(**values)`` whenever a control in ``controls`` changes."""
+    import ipywidgets as widgets
+    from IPython.display import display
+
+    def redraw(**values):
+        figure(**values)
+        plt.show()
+
+    out = widgets.interactive_output(redraw, controls)
+    box = widgets.VBox([*controls.values(), out])
+    display(box)
+    return box
+
+
+def lqr_explorer(car: QuarterCar | None = None):
+    """Slider for the LQR control penalty p and a switch for the tire-deflection gain g3 (chapter 2)."""
+    import ipywidgets as widgets
+
+    from .figures.control import lqr_three_outputs
+
+    car = car or QuarterCar()
+    return _explorer(lambda p, keep_g3: lqr_three_outputs(car, p, include_g3=keep_g3), {
+        "p": _log_slider("control penalty p", 1e-5, 1e-7, 1e-1, ""),
+        "keep_g3": widgets.Checkbox(value=True, description="also show the LQR with its g3"),
+    })
+
+
+def velocity_feedback_explorer(car: QuarterCar | None = None):
+    """Slider for the skyhook gain k of sprung-mass velocity feedback (chapter 3)."""
+    from .design.feedback import sprung_velocity_gain
+    from .figures.control import three_outputs_figure
+
+    car = car or QuarterCar()
+
+    def figure(k):
+        return three_outputs_figure(car, {f"k = {k:.0f} N s/m": car.closed_loop(sprung_velocity_gain(k))},
+                                    f"Sprung-mass velocity feedback, k = {k:.0f} N s/m")
+
+    return _explorer(figure, {"k": _log_slider("skyhook gain k (N s/m)", 1000.0, 10.0, 20000.0, "N s/m")})
