@@ -99,3 +99,26 @@ def velocity_feedback_explorer(car: QuarterCar | None = None):
                                     f"Sprung-mass velocity feedback, k = {k:.0f} N s/m")
 
     return _explorer(figure, {"k": _log_slider("skyhook gain k (N s/m)", 1000.0, 10.0, 20000.0, "N s/m")})
+
+
+def lqg_explorer(car: QuarterCar | None = None):
+    """Sliders for the LQR penalty p and the sensor-noise intensity mu, and the measured state (chapter 4)."""
+    import ipywidgets as widgets
+
+    from .design.lqg import lqg
+    from .figures.control import three_outputs_figure
+
+    car = car or QuarterCar()
+
+    def figure(measured, p, mu):
+        design = lqg(car, measured, p, mu)
+        loop = car.compensated_loop(design.compensator, measured)
+        return three_outputs_figure(car, {f"LQG ({measured}) p = {p:.2g}, mu = {mu:.2g}": loop},
+                                    f"LQG measuring {measured}: p = {p:.2g}, mu = {mu:.2g}")
+
+    return _explorer(figure, {
+        "measured": widgets.Dropdown(options=[("suspension deflection", "sd"), ("sprung-mass velocity", "vs")],
+                                     value="sd", description="measured"),
+        "p": _log_slider("control penalty p", 1e-5, 1e-7, 1e-2, ""),
+        "mu": _log_slider("sensor noise mu", 1e-6, 1e-10, 1e-2, ""),
+    })
