@@ -154,3 +154,51 @@ def iso8608_road_velocity_intensity(road_class: str = "C", speed_m_s: float = 20
         raise ValueError(f"road_class must be one of {sorted(centres)}, got {road_class!r}")
     v = positive_finite("speed_m_s", speed_m_s)
     return 2 * np.pi ** 2 * 0.1 ** 2 * centres[road_class] * v
+
+
+def sinusoid_road_velocity(frequency_hz: float, amplitude: float, dt: float, periods: int = 40,
+                           min_duration: float = 8.0) -> np.ndarray:
+    """A road velocity ``amplitude sin(2 pi f t)`` sampled every ``dt`` for ``periods`` periods (at least
+    ``min_duration`` seconds)."""
+    f = positive_finite("frequency_hz", frequency_hz)
+    duration = max(periods / f, min_duration)
+    t = np.arange(int(round(duration / positive_finite("dt", dt)))) * dt
+    return positive_finite("amplitude", amplitude) * np.sin(2 * np.pi * f * t)
+
+
+def compare_devices(car, road_velocity, dt: float, controllers: dict, *, skip: float, include_passive=True,
+                    include_skyhook=True, skyhook_on: float = 1000.0, progress=None) -> dict:
+    """Simulate each controller as fully active and as semi-active on the same road; rms and peaks.
+
+    Parameters
+    ----------
+    controllers : dict
+        ``{label: {"gain": G} or {"lqg": design}}``.
+    skip : float
+        Seconds dropped at the start (transient) before rms and peaks are taken.
+    progress : callable, optional
+        Called with a short text before each simulation (the chapters print progress).
+
+    Returns
+    -------
+    dict
+        ``{(label, device): {"as_rms", "sd_rms", "td_rms", "as_peak", "sd_peak", "td_peak", "power_rms"}}``.
+    """
+    runs = []
+    if include_passive:
+        runs.append(("passive", "passive", {}))
+    for label, controller in controllers.items():
+        for device in ("active", "semi_active"):
+            runs.append((label, device, controller))
+    if include_skyhook:
+        runs.append((f"on-off skyhook ({skyhook_on:g} N s/m)", "on_off_skyhook", {}))
+    results = {}
+    for label, device, controller in runs:
+        if progress is not None:
+            progress(f"simulating {label} ({device})")
+        sim = simulate(car, road_velocity, dt, device=device, skyhook_on=skyhook_on, **controller)
+        row = {f"{o}_rms": sim.rms(o, skip) for o in ("as", "sd", "td")}
+        row |= {f"{o}_peak": sim.peak(o, skip) for o in ("as", "sd", "td")}
+        row["power_rms"] = sim.rms("power", skip)
+        results[(label, device)] = row
+    return results

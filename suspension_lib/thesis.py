@@ -321,6 +321,11 @@ CLAIMS: dict[str, ThesisClaim] = {
                     "This semi-active LQG design is able to improve isolation without increasing suspension and tire "
                     "deflection above the passive response at all frequencies (fig. 2.26).",
                     "sec. 2.7, p. 61"),
+        ThesisClaim("semi_active.lqg_below_passive_time_domain",
+                    "This semi-active LQG design is able to improve isolation without increasing suspension and tire "
+                    "deflection above the passive response (tested here in the time domain, with a real clipped "
+                    "damper on sinusoids and on a random road).",
+                    "sec. 2.7, p. 61"),
         ThesisClaim("semi_active.approaches_active",
                     "The active damper ... is shown to have performance superior to the conventional damper and which "
                     "approaches that of a fully-active system.",
