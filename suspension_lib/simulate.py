@@ -94,39 +94,45 @@ def simulate(car, road_velocity, dt: float, *, gain=None, lqg=None, device: str 
         raise ValueError(f"device {device!r} needs a controller: gain or lqg")
     A, B, L, C, D = car.A, car.B, car.L, car.C, car.D
     Ad, Bd = _zoh(A, np.hstack([B, L]), dt)
+    b_force = Bd[:, 0].copy()
+    road_step = np.outer(w, Bd[:, 1])  # the road's contribution to each step, computed once
+    g = None
     if gain is not None:
-        G = finite_array("gain", np.asarray(gain, float).reshape(1, -1), (1, 4))
+        g = -finite_array("gain", np.asarray(gain, float).reshape(1, -1), (1, 4))[0]
     if lqg is not None:
         Cm, H, G = lqg.measurement, lqg.filter_gain, lqg.gain
         Ae, Be = _zoh(A - H @ Cm, np.hstack([B, H]), dt)  # estimator fed [applied force, measurement]
+        be_force, be_meas, cm = Be[:, 0].copy(), Be[:, 1].copy(), Cm[0].copy()
+        g = -G[0]
         xhat = np.zeros(4)
     n_steps = w.size
     x = np.zeros(4)
-    out = {k: np.empty(n_steps) for k in ("as", "sd", "td", "force", "command", "power")}
+    states = np.empty((n_steps, 4))
+    force = np.zeros(n_steps)
+    command = np.zeros(n_steps)
     for k in range(n_steps):
+        states[k] = x
         dv = x[1] - x[3]
         if device == "on_off_skyhook":
-            coefficient = skyhook_on if x[1] * dv > 0 else skyhook_off
-            command = force = -coefficient * dv
+            c = -(skyhook_on if x[1] * dv > 0 else skyhook_off) * dv
+            command[k] = force[k] = c
         else:
-            if gain is not None:
-                command = float(-(G @ x)[0])
-            elif lqg is not None:
-                command = float(-(G @ xhat)[0])
+            if g is None:
+                c = 0.0
+            elif lqg is None:
+                c = g @ x
             else:
-                command = 0.0
-            if device == "active":
-                force = command
-            elif device == "semi_active":
-                force = command if command * dv < 0 else 0.0
-            else:
-                force = 0.0
-        y = C @ x + D[:, 0] * force
-        out["as"][k], out["sd"][k], out["td"][k] = y
-        out["force"][k], out["command"][k], out["power"][k] = force, command, force * dv
+                c = g @ xhat
+            command[k] = c
+            if device == "active" or (device == "semi_active" and c * dv < 0):
+                force[k] = c
         if lqg is not None:
-            xhat = Ae @ xhat + Be @ np.array([force, float((Cm @ x)[0])])
-        x = Ad @ x + Bd @ np.array([force, w[k]])
+            xhat = Ae @ xhat + be_force * force[k] + be_meas * (cm @ x)
+        x = Ad @ x + b_force * force[k] + road_step[k]
+    y = states @ C.T + np.outer(force, D[:, 0])
+    dv_all = states[:, 1] - states[:, 3]
+    out = {"as": y[:, 0], "sd": y[:, 1], "td": y[:, 2], "force": force, "command": command,
+           "power": force * dv_all}
     return Simulation(np.arange(n_steps) * dt, out, device)
 
 

@@ -24,14 +24,45 @@ def _log_slider(description: str, value: float, low: float, high: float, unit: s
                                   tooltip=unit)
 
 
+def _explorer(figure, controls: dict, extra=None):
+    """Redraw ``figure(**values)`` into an image whenever a control in ``controls`` changes.
+
+    The figure is rendered to PNG and shown in an ``ipywidgets.Image``: no ``Output`` widget captures
+    display messages, which keeps headless execution (the book build, nbval) from stalling on widget
+    output, an intermittent hang of ``interactive_output`` under nbclient seen here. ``extra(values)``
+    may return HTML shown under the image.
+    """
+    import io
+
+    import ipywidgets as widgets
+    from IPython.display import display
+
+    image = widgets.Image(format="png")
+    text = widgets.HTML()
+
+    def redraw(_change=None):
+        values = {name: control.value for name, control in controls.items()}
+        fig = figure(**values)
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=80)
+        plt.close(fig)
+        image.value = buffer.getvalue()
+        if extra is not None:
+            text.value = extra(values)
+
+    for control in controls.values():
+        control.observe(redraw, names="value")
+    redraw()
+    box = widgets.VBox([*controls.values(), image, text])
+    display(box)
+    return box
+
+
 def passive_explorer(params: QuarterCarParams | None = None):
     """Sliders for the five quarter-car parameters; redraws the three responses and the modes.
 
     The thesis car (fig. 2.1) stays drawn as the reference.
     """
-    import ipywidgets as widgets
-    from IPython.display import display
-
     base = params or QuarterCarParams()
     sliders = {
         "sprung_mass": _log_slider("sprung mass (kg)", base.sprung_mass, 100, 1000, "kg"),
@@ -40,38 +71,19 @@ def passive_explorer(params: QuarterCarParams | None = None):
         "suspension_stiffness": _log_slider("suspension k (N/m)", base.suspension_stiffness, 2000, 100000, "N/m"),
         "tire_stiffness": _log_slider("tire k (N/m)", base.tire_stiffness, 40000, 1000000, "N/m"),
     }
-    text = widgets.HTML()
 
-    def redraw(**values):
-        changed = QuarterCarParams(**values)
-        fig_parameter_comparison({"thesis car": base, "your car": changed})
-        plt.show()
+    def figure(**values):
+        return fig_parameter_comparison({"thesis car": base, "your car": QuarterCarParams(**values)})
+
+    def modes_text(values):
+        car = QuarterCar(QuarterCarParams(**values))
         rows = "".join(f"<li>{m.label}: {m.natural_frequency_hz:.3g} Hz, damping ratio {m.damping_ratio:.3g}</li>"
-                       for m in QuarterCar(changed).modes())
-        car = QuarterCar(changed)
-        text.value = (f"<ul>{rows}<li>invariant point {car.invariant_frequency_hz:.3g} Hz, "
-                      f"|H_as| = {abs(car.invariant_acceleration_response):.3g} 1/s</li>"
-                      f"<li>body-mode damping ratio of the damper alone: {damping_ratio(changed):.3g}</li></ul>")
+                       for m in car.modes())
+        return (f"<ul>{rows}<li>invariant point {car.invariant_frequency_hz:.3g} Hz, "
+                f"|H_as| = {abs(car.invariant_acceleration_response):.3g} 1/s</li>"
+                f"<li>body-mode damping ratio of the damper alone: {damping_ratio(car.params):.3g}</li></ul>")
 
-    out = widgets.interactive_output(redraw, sliders)
-    box = widgets.VBox([*sliders.values(), text, out])
-    display(box)
-    return box
-
-
-def _explorer(figure, controls: dict):
-    """Redraw ``figure(**values)`` whenever a control in ``controls`` changes."""
-    import ipywidgets as widgets
-    from IPython.display import display
-
-    def redraw(**values):
-        figure(**values)
-        plt.show()
-
-    out = widgets.interactive_output(redraw, controls)
-    box = widgets.VBox([*controls.values(), out])
-    display(box)
-    return box
+    return _explorer(figure, sliders, extra=modes_text)
 
 
 def lqr_explorer(car: QuarterCar | None = None):
