@@ -19,6 +19,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
 SKIP_NAMES = {"genindex.html", "search.html", "py-modindex.html"}
+REDIRECT = "index.html"  # the book's entry point only redirects to book/intro.html
 REQUIRED = os.environ.get("REQUIRE_BROWSER") == "1"
 
 
@@ -36,7 +37,7 @@ def _pages() -> list[Path]:
     if not HTML.exists():
         return []
     return sorted(p for p in HTML.rglob("*.html")
-                  if p.name not in SKIP_NAMES and not {"_static", "_sources", "_images"} & set(p.parts))
+                  if p.name not in SKIP_NAMES and p.relative_to(HTML).as_posix() != REDIRECT and not {"_static", "_sources", "_images"} & set(p.parts))
 
 
 @pytest.fixture(scope="module")
@@ -60,6 +61,7 @@ def test_book_has_pages():
     if not HTML.exists():
         _unavailable("the book is not built: run `make book` first")
     names = {p.relative_to(HTML).as_posix() for p in _pages()}
+    assert "book/intro.html" in (HTML / REDIRECT).read_text(), "index.html must lead to the introduction"
     for required in ("book/intro.html", "book/scorecard.html", "chapters/01_passive_quarter_car.html"):
         assert required in names, f"{required} missing from the built book"
 
@@ -67,6 +69,7 @@ def test_book_has_pages():
 INSPECT = """async () => {
   if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
   const images = Array.from(document.images).filter(i => !i.closest('.headerlink'));
+  await Promise.all(images.map(i => i.complete ? null : new Promise(r => { i.onload = r; i.onerror = r; })));
   const broken = images.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src'));
   const body = document.querySelector('article') || document.body;
   return {
@@ -84,14 +87,14 @@ INSPECT = """async () => {
 
 @pytest.mark.parametrize("page_path", _pages(), ids=lambda p: p.relative_to(HTML).as_posix())
 def test_page_renders(browser, page_path: Path):
-    page = browser.new_page()
+    context = browser.new_context()  # a fresh context per page: no state carried between pages
+    page = context.new_page()
     failed, external = [], []
     page.on("requestfailed", lambda r: failed.append(r.url))
     page.on("request", lambda r: external.append(r.url) if r.url.startswith(("http:", "https:")) else None)
     page.goto(page_path.as_uri(), wait_until="load")
-    page.wait_for_load_state("networkidle")
-    info = page.evaluate(INSPECT)
-    page.close()
+    info = page.evaluate(INSPECT)  # waits for MathJax and for every image to load or fail
+    context.close()
     assert not failed, f"requests failed: {failed}"
     assert not external, f"the page reaches for the network (the book must work offline): {external}"
     assert not info["broken"], f"images that did not load: {info['broken']}"
