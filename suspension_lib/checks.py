@@ -226,13 +226,14 @@ def _cell(text: str) -> str:
 
 def scorecard_table(chapters: list[dict], *, chapter_headings: bool = True) -> str:
     """A Markdown table of the records of several chapters (as returned by :func:`load_records`)."""
-    header = ("| quantity | source | thesis | reproduced | difference | tolerance | status | why / evidence |\n"
+    header = ("| status | quantity | source | thesis | reproduced | difference | tolerance | why / evidence |\n"
               "|---|---|---|---|---|---|---|---|\n")
     blocks = []
     for data in chapters:
         rows = "".join(
-            "| " + " | ".join(_cell(r[k]) for k in ("quantity", "source", "thesis", "reproduced", "difference",
-                                                    "tolerance")) + f" | **{r['status']}** | {_cell(r['note'])} |\n"
+            f"| **{r['status']}** | " + " | ".join(_cell(r[k]) for k in ("quantity", "source", "thesis", "reproduced",
+                                                                       "difference", "tolerance"))
+            + f" | {_cell(r['note'])} |\n"
             for r in data["records"]
         )
         title = f"### {data['title']}\n\n" if chapter_headings else ""
