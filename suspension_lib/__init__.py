@@ -17,6 +17,8 @@ frequency_response
     Batched frequency response of any closed loop (:mod:`.frequency`).
 solve_lyapunov, white_noise_rms
     Checked covariance analysis (:mod:`.covariance`).
+FullCarParams, FullCar, RillRoad, rms_response
+    The seven-d.o.f. full car, Rill's random road and the delayed-input covariance (thesis chapter 3).
 Scorecard
     Checks against the thesis' printed numbers (:mod:`.checks`, data in :mod:`.thesis`).
 """
@@ -26,7 +28,10 @@ from .closed_loop import LinearSystem, UnstableSystemError, compensator_feedback
 from .covariance import LyapunovError, solve_lyapunov, white_noise_rms
 from .frequency import frequency_response, magnitude_db
 from .modes import Mode, modes_of
+from .full_car import FullCar, FullCarParams
 from .quarter_car import QuarterCar, QuarterCarParams
+from .random_response import rms_response
+from .road import RillRoad
 
 __version__ = "0.1.0"
 
@@ -34,4 +39,5 @@ __all__ = [
     "QuarterCar", "QuarterCarParams", "LinearSystem", "UnstableSystemError", "state_feedback",
     "compensator_feedback", "open_loop", "frequency_response", "magnitude_db", "solve_lyapunov",
     "white_noise_rms", "LyapunovError", "Scorecard", "ThesisCheckFailed", "Mode", "modes_of",
+    "FullCar", "FullCarParams", "rms_response", "RillRoad",
 ]

@@ -101,8 +101,81 @@ QUARTER_CAR_PARAMETERS = {
     ),
 }
 
+#: Full-car parameters of fig. 3.2 (p. 76), after Chalasani [16]; SI units.
+FULL_CAR_PARAMETERS = {
+    "sprung_mass": ThesisValue("full_car.sprung_mass", "1460", "kg", "fig. 3.2, p. 76", "sprung mass ms"),
+    "roll_inertia": ThesisValue("full_car.roll_inertia", "460", "kg m^2", "fig. 3.2, p. 76", "roll moment of inertia Ix"),
+    "pitch_inertia": ThesisValue("full_car.pitch_inertia", "2460", "kg m^2", "fig. 3.2, p. 76", "pitch moment of inertia Iy"),
+    "front_unsprung_mass": ThesisValue("full_car.front_unsprung_mass", "40", "kg", "fig. 3.2, p. 76", "each front unsprung mass mf"),
+    "rear_unsprung_mass": ThesisValue("full_car.rear_unsprung_mass", "35.5", "kg", "fig. 3.2, p. 76", "each rear unsprung mass mr"),
+    "front_damping": ThesisValue("full_car.front_damping", "1290", "N s/m", "fig. 3.2, p. 76", "front suspension damping bf"),
+    "rear_damping": ThesisValue("full_car.rear_damping", "1620", "N s/m", "fig. 3.2, p. 76", "rear suspension damping br"),
+    "front_stiffness": ThesisValue("full_car.front_stiffness", "19960", "N/m", "fig. 3.2, p. 76", "front suspension stiffness kf"),
+    "rear_stiffness": ThesisValue("full_car.rear_stiffness", "17500", "N/m", "fig. 3.2, p. 76", "rear suspension stiffness kr"),
+    "front_antiroll_stiffness": ThesisValue("full_car.front_antiroll_stiffness", "19200", "N m/rad", "fig. 3.2, p. 76",
+                                            "front anti-roll stiffness kRf"),
+    "rear_antiroll_stiffness": ThesisValue("full_car.rear_antiroll_stiffness", "0.0", "N m/rad", "fig. 3.2, p. 76",
+                                           "rear anti-roll stiffness kRr"),
+    "front_tire_stiffness": ThesisValue("full_car.front_tire_stiffness", "175500", "N/m", "fig. 3.2, p. 76", "front tire stiffness kTf"),
+    "rear_tire_stiffness": ThesisValue("full_car.rear_tire_stiffness", "175500", "N/m", "fig. 3.2, p. 76", "rear tire stiffness kTr"),
+    "front_track": ThesisValue("full_car.front_track", "1.522", "m", "fig. 3.2, p. 76", "front track width tf"),
+    "rear_track": ThesisValue("full_car.rear_track", "1.51", "m", "fig. 3.2, p. 76", "rear track width tr"),
+    "front_axle_distance": ThesisValue("full_car.front_axle_distance", "1.011", "m", "fig. 3.2, p. 76",
+                                       "distance from the front axle to the c.g. a"),
+    "rear_axle_distance": ThesisValue("full_car.rear_axle_distance", "1.803", "m", "fig. 3.2, p. 76",
+                                      "distance from the rear axle to the c.g. b"),
+    "driver_x": ThesisValue("full_car.driver_x", "-0.32", "m", "fig. 3.2, p. 76", "longitudinal position of the driver from the c.g."),
+    "driver_y": ThesisValue("full_car.driver_y", "-0.38", "m", "fig. 3.2, p. 76", "lateral position of the driver from the c.g."),
+}
+
+#: Rill's road parameters (sec. 3.2.1, p. 82).
+ROAD_PARAMETERS = {
+    "roughness": ThesisValue("road.roughness", "1.52e-5", "m", "sec. 3.2.1, p. 80", "road roughness S0"),
+    "alpha": ThesisValue("road.alpha", "0.75", "", "sec. 3.2.1, p. 80", "ratio alpha of out-of-phase to in-phase content"),
+    "beta1": ThesisValue("road.beta1", "0.3", "1/m", "sec. 3.2.1, p. 80", "in-phase filter break beta1"),
+    "beta2": ThesisValue("road.beta2", "1.5", "1/m", "sec. 3.2.1, p. 80", "out-of-phase filter break beta2"),
+    "g1": ThesisValue("road.g1", "1.0", "", "sec. 3.2.1, p. 80", "in-phase filter gain g1"),
+}
+
+
 VALUES: dict[str, ThesisValue] = _values(
     *QUARTER_CAR_PARAMETERS.values(),
+    *FULL_CAR_PARAMETERS.values(),
+    *ROAD_PARAMETERS.values(),
+    ThesisValue("road.g2", "1.138", "", "sec. 3.2.1, eq. 3.25, p. 80", "out-of-phase filter gain g2 = 2 sqrt(alpha)/tf"),
+    # Fig. 3.3 (p. 77): eigenvalues of the passive full car.
+    ThesisValue("full_car.eig_body_heave_pitch_1_real", "-1.16", "rad/s", "fig. 3.3, p. 77", "real part of the body heave pitch 1 mode"),
+    ThesisValue("full_car.eig_body_heave_pitch_1_imag", "6.21", "rad/s", "fig. 3.3, p. 77", "imaginary part of the body heave pitch 1 mode"),
+    ThesisValue("full_car.eig_body_heave_pitch_2_real", "-2.80", "rad/s", "fig. 3.3, p. 77", "real part of the body heave pitch 2 mode"),
+    ThesisValue("full_car.eig_body_heave_pitch_2_imag", "7.70", "rad/s", "fig. 3.3, p. 77", "imaginary part of the body heave pitch 2 mode"),
+    ThesisValue("full_car.eig_body_roll_real", "-2.83", "rad/s", "fig. 3.3, p. 77", "real part of the body roll mode"),
+    ThesisValue("full_car.eig_body_roll_imag", "10.45", "rad/s", "fig. 3.3, p. 77", "imaginary part of the body roll mode"),
+    ThesisValue("full_car.eig_suspension_heave_pitch_1_real", "-16.39", "rad/s", "fig. 3.3, p. 77", "real part of the suspension heave pitch 1 mode"),
+    ThesisValue("full_car.eig_suspension_heave_pitch_1_imag", "67.42", "rad/s", "fig. 3.3, p. 77", "imaginary part of the suspension heave pitch 1 mode"),
+    ThesisValue("full_car.eig_suspension_heave_pitch_2_real", "-23.27", "rad/s", "fig. 3.3, p. 77", "real part of the suspension heave pitch 2 mode"),
+    ThesisValue("full_car.eig_suspension_heave_pitch_2_imag", "68.10", "rad/s", "fig. 3.3, p. 77", "imaginary part of the suspension heave pitch 2 mode"),
+    ThesisValue("full_car.eig_suspension_roll_warp_1_real", "-16.65", "rad/s", "fig. 3.3, p. 77", "real part of the suspension roll warp 1 mode"),
+    ThesisValue("full_car.eig_suspension_roll_warp_1_imag", "70.14", "rad/s", "fig. 3.3, p. 77", "imaginary part of the suspension roll warp 1 mode"),
+    ThesisValue("full_car.eig_suspension_roll_warp_2_real", "-21.19", "rad/s", "fig. 3.3, p. 77", "real part of the suspension roll warp 2 mode"),
+    ThesisValue("full_car.eig_suspension_roll_warp_2_imag", "70.81", "rad/s", "fig. 3.3, p. 77", "imaginary part of the suspension roll warp 2 mode"),
+    ThesisValue("full_car.wn_body_heave_pitch_1", "6.31", "rad/s", "fig. 3.3, p. 77", "natural frequency of the body heave pitch 1 mode"),
+    ThesisValue("full_car.zeta_body_heave_pitch_1", "0.18", "", "fig. 3.3, p. 77", "damping ratio of the body heave pitch 1 mode"),
+    ThesisValue("full_car.wn_body_heave_pitch_2", "8.20", "rad/s", "fig. 3.3, p. 77", "natural frequency of the body heave pitch 2 mode"),
+    ThesisValue("full_car.zeta_body_heave_pitch_2", "0.34", "", "fig. 3.3, p. 77", "damping ratio of the body heave pitch 2 mode"),
+    ThesisValue("full_car.wn_body_roll", "10.83", "rad/s", "fig. 3.3, p. 77", "natural frequency of the body roll mode"),
+    ThesisValue("full_car.zeta_body_roll", "0.26", "", "fig. 3.3, p. 77", "damping ratio of the body roll mode"),
+    # Fig. 3.6 (p. 85): rms outputs of the passive car at 80 km/h (ad in m/s^2, the others in cm).
+    ThesisValue("full_car.rms80_ad", "0.99", "m/s^2", "fig. 3.6, p. 85", "rms acceleration at the driver's seat, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zs1", "1.17", "cm", "fig. 3.6, p. 85", "rms left-front suspension deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zs2", "1.17", "cm", "fig. 3.6, p. 85", "rms right-front suspension deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zs3", "0.92", "cm", "fig. 3.6, p. 85", "rms right-rear suspension deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zs4", "0.92", "cm", "fig. 3.6, p. 85", "rms left-rear suspension deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zsav", "0.87", "cm", "fig. 3.6, p. 85", "rms average suspension deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zt1", "0.49", "cm", "fig. 3.6, p. 85", "rms left-front tire deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zt2", "0.49", "cm", "fig. 3.6, p. 85", "rms right-front tire deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zt3", "0.46", "cm", "fig. 3.6, p. 85", "rms right-rear tire deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_zt4", "0.46", "cm", "fig. 3.6, p. 85", "rms left-rear tire deflection, passive, 80 km/h"),
+    ThesisValue("full_car.rms80_ztav", "0.31", "cm", "fig. 3.6, p. 85", "rms average tire deflection, passive, 80 km/h"),
     # Section 2.2, the passive suspension (p. 23).
     ThesisValue("quarter_car.sprung_mode_frequency_hz", "1.25", "Hz", "sec. 2.2, p. 23",
                 "natural frequency of the sprung-mass mode"),

@@ -1,0 +1,296 @@
+"""The seven-degree-of-freedom full-car model of the thesis (chapter 3, appendix A).
+
+The OCR of appendix A is garbled; the model here is the reconstruction that reproduces the thesis'
+eigenvalues (fig. 3.3), built in the thesis' modal coordinates
+
+    v = [h, p, r, hs, ps, rs, ws]
+
+(body heave, pitch, roll; suspension heave, pitch, roll, warp), ``x = [v; v']`` (14 states):
+``M v'' + Dm v' + K v = Bu u + Lr qr`` with the modal road input ``qr = TF zr``.
+
+Geometry: corners 1 LF, 2 RF, 3 RR, 4 LR at ``x_i = [a, a, -b, -b]`` (forward +) and
+``y_i = [-tf/2, tf/2, tr/2, -tr/2]`` (right +). The modal shapes (columns of ``TF^-1``) are heave
+[1 1 1 1], pitch [-a -a b b], roll [-tf/2 tf/2 tr/2 -tr/2] and warp [-tf/2 tf/2 -tr/2 tr/2]. In the full
+car ``u_i > 0`` pulls body and wheel together (the body gets ``-u_i``, the wheel ``+u_i``): the opposite of
+the quarter car's convention.
+
+Two variants differ only in the roll/warp wheel inertia and coupling, and in the actuator matrix:
+
+* :meth:`FullCar.physical`: the exact Newtonian model; equal to :func:`newton_model` (built directly in
+  body and wheel coordinates) after a change of coordinates. Each actuator is an action-reaction pair.
+* :meth:`FullCar.thesis`: what the thesis' printed numbers rest on: the roll/warp wheel inertia
+  ``tf tr (b tf + a tr) mf mr / (a tf mf + b tr mr)`` and the actuator rows of the suspension equations
+  ``+S`` as printed in appendix A. This ``B`` is not an action-reaction pair.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+
+import numpy as np
+
+from . import thesis
+from ._validation import finite_array, positive_finite
+from .modes import modes_of
+
+OUTPUT_NAMES = ("ad", "zs1", "zs2", "zs3", "zs4", "zsav", "zt1", "zt2", "zt3", "zt4", "ztav")
+MODAL_NAMES = ("h", "p", "r", "hs", "ps", "rs", "ws")
+STATE_NAMES = MODAL_NAMES + tuple(n + "'" for n in MODAL_NAMES)
+
+_D = {k: v.value for k, v in thesis.FULL_CAR_PARAMETERS.items()}
+
+
+@dataclass(frozen=True)
+class FullCarParams:
+    """Parameters of the full car; defaults from the thesis' fig. 3.2 (p. 76). SI units.
+
+    Every value must be finite; all are > 0 except the rear anti-roll stiffness (>= 0) and the driver's
+    position (any sign).
+    """
+
+    sprung_mass: float = _D["sprung_mass"]
+    roll_inertia: float = _D["roll_inertia"]
+    pitch_inertia: float = _D["pitch_inertia"]
+    front_unsprung_mass: float = _D["front_unsprung_mass"]
+    rear_unsprung_mass: float = _D["rear_unsprung_mass"]
+    front_damping: float = _D["front_damping"]
+    rear_damping: float = _D["rear_damping"]
+    front_stiffness: float = _D["front_stiffness"]
+    rear_stiffness: float = _D["rear_stiffness"]
+    front_antiroll_stiffness: float = _D["front_antiroll_stiffness"]
+    rear_antiroll_stiffness: float = _D["rear_antiroll_stiffness"]
+    front_tire_stiffness: float = _D["front_tire_stiffness"]
+    rear_tire_stiffness: float = _D["rear_tire_stiffness"]
+    front_track: float = _D["front_track"]
+    rear_track: float = _D["rear_track"]
+    front_axle_distance: float = _D["front_axle_distance"]
+    rear_axle_distance: float = _D["rear_axle_distance"]
+    driver_x: float = _D["driver_x"]
+    driver_y: float = _D["driver_y"]
+
+    def __post_init__(self):
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name in ("driver_x", "driver_y"):
+                value = float(finite_array(f.name, value))
+            elif f.name in ("front_antiroll_stiffness", "rear_antiroll_stiffness"):
+                value = float(finite_array(f.name, value))
+                if value < 0:
+                    raise ValueError(f"{f.name} must be >= 0, got {value!r}")
+            else:
+                value = positive_finite(f.name, value)
+            object.__setattr__(self, f.name, value)
+
+    def replace(self, **changes) -> "FullCarParams":
+        """A copy with some fields changed (validated again)."""
+        unknown = set(changes) - {f.name for f in fields(self)}
+        if unknown:
+            raise ValueError(f"unknown full-car parameter(s) {sorted(unknown)}")
+        return replace(self, **changes)
+
+    @property
+    def wheelbase(self) -> float:
+        """a + b (m)."""
+        return self.front_axle_distance + self.rear_axle_distance
+
+
+def modal_shapes(params: FullCarParams) -> np.ndarray:
+    """``S`` (4 x 4): the heave, pitch, roll and warp shapes at the four corners, as rows."""
+    a, b, tf, tr = params.front_axle_distance, params.rear_axle_distance, params.front_track, params.rear_track
+    return np.array([
+        [1.0, 1.0, 1.0, 1.0],
+        [-a, -a, b, b],
+        [-tf / 2, tf / 2, tr / 2, -tr / 2],
+        [-tf / 2, tf / 2, -tr / 2, tr / 2],
+    ])
+
+
+@dataclass(frozen=True)
+class FullCar:
+    """State-space model of the full car in the thesis' modal coordinates.
+
+    Build it with :meth:`thesis` or :meth:`physical`.
+
+    Attributes
+    ----------
+    A : (14, 14)  system matrix, ``x = [v; v']``
+    B : (14, 4)   actuator forces u1..u4 (N; > 0 pulls body and wheel together)
+    L : (14, 4)   road displacements at the four corners zr1..zr4 (m)
+    C : (11, 14), D : (11, 4), F : (11, 4)
+        outputs ``y = C x + D u + F zr``, in the order of :data:`OUTPUT_NAMES`
+        (ad in m/s^2, the others in m)
+    TF : (4, 4)   modal transformation ``qr = TF zr``
+    M, K, Dm, Bu, Lr : the modal matrices of ``M v'' + Dm v' + K v = Bu u + Lr qr``
+    variant : str  ``"thesis"`` or ``"physical"``
+    """
+
+    params: FullCarParams
+    variant: str
+    A: np.ndarray
+    B: np.ndarray
+    L: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    F: np.ndarray
+    TF: np.ndarray
+    M: np.ndarray
+    K: np.ndarray
+    Dm: np.ndarray
+    Bu: np.ndarray
+    Lr: np.ndarray
+
+    output_names = OUTPUT_NAMES
+    state_names = STATE_NAMES
+    disturbance_names = ("zr1", "zr2", "zr3", "zr4")
+
+    @classmethod
+    def thesis(cls, params: FullCarParams | None = None) -> "FullCar":
+        """The variant on which the thesis' printed numbers rest (see the module docstring)."""
+        return _build(params or FullCarParams(), "thesis")
+
+    @classmethod
+    def physical(cls, params: FullCarParams | None = None) -> "FullCar":
+        """The physically consistent (Newtonian) variant."""
+        return _build(params or FullCarParams(), "physical")
+
+    def modes(self, gain=None):
+        """Labelled modes of the passive car (or of ``A - B G``), one per complex pair."""
+        A = self.A if gain is None else self.A - self.B @ _gain(gain)
+        labelled = []
+        for mode in modes_of(A):
+            shape = np.abs(mode.shape[:7])
+            shape = shape / shape.max()
+            body_hp, body_r = max(shape[0] * 1.0, shape[1] * 1.0), shape[2]
+            susp_hp, susp_rw = max(shape[3], shape[4]), max(shape[5], shape[6])
+            scores = {"body heave/pitch": body_hp, "body roll": body_r, "suspension heave/pitch": susp_hp,
+                      "suspension roll/warp": susp_rw}
+            labelled.append(replace(mode, label=max(scores, key=scores.get)))
+        return labelled
+
+
+def _gain(gain) -> np.ndarray:
+    return finite_array("gain", gain, (4, 14))
+
+
+def _build(p: FullCarParams, variant: str) -> FullCar:
+    if variant not in ("thesis", "physical"):
+        raise ValueError(f"variant must be 'thesis' or 'physical', got {variant!r}")
+    ms, Ix, Iy = p.sprung_mass, p.roll_inertia, p.pitch_inertia
+    mf, mr = p.front_unsprung_mass, p.rear_unsprung_mass
+    a, b, tf, tr = p.front_axle_distance, p.rear_axle_distance, p.front_track, p.rear_track
+    kf, kr, bf, br = p.front_stiffness, p.rear_stiffness, p.front_damping, p.rear_damping
+    kRf, kRr, kTf, kTr = p.front_antiroll_stiffness, p.rear_antiroll_stiffness, p.front_tire_stiffness, p.rear_tire_stiffness
+    w = a + b
+
+    def block(cf, cr, roll_front, roll_rear):
+        hh = 2 * cf + 2 * cr
+        hp = -2 * a * cf + 2 * b * cr
+        pp = 2 * a**2 * cf + 2 * b**2 * cr
+        rr = (tf**2 * cf + tr**2 * cr) / 2 + roll_front + roll_rear
+        rw = (tf**2 * cf - tr**2 * cr) / 2 + roll_front - roll_rear
+        return np.array([[hh, hp, 0, 0], [hp, pp, 0, 0], [0, 0, rr, rw], [0, 0, rw, rr]])
+
+    Kb, Db = block(kf, kr, kRf, kRr), block(bf, br, 0.0, 0.0)
+    Ih = 2 * w**2 * mf * mr / (a**2 * mf + b**2 * mr)
+    Ip = 2 * w**2 * mf * mr / (mf + mr)
+    if variant == "physical":
+        Ir = 2 * tf**2 * tr**2 * mf * mr / (tf**2 * mf + tr**2 * mr)
+        beta_r = (tr**2 * mr - tf**2 * mf) / (tf**2 * mf + tr**2 * mr)
+    else:
+        Ir = tf * tr * (b * tf + a * tr) * mf * mr / (a * tf * mf + b * tr * mr)
+        beta_r = (b * tr * mr - a * tf * mf) / (a * tf * mf + b * tr * mr)
+    Iw = Ir
+    beta_h = (a * mf - b * mr) / (a**2 * mf + b**2 * mr)
+    beta_p = (a * mf - b * mr) / (mf + mr)
+    Cw = np.array([[1 + Ih / ms, beta_h, 0, 0], [beta_p, 1 + Ip / Iy, 0, 0],
+                   [0, 0, 1 + Ir / Ix, beta_r], [0, 0, beta_r, 1.0]])
+    gh = 2 * w * (b * mr * kTf + a * mf * kTr) / (a**2 * mf + b**2 * mr)
+    dh = 2 * a * b * w * (mf * kTr - mr * kTf) / (a**2 * mf + b**2 * mr)
+    dp = 2 * w * (mf * kTr - mr * kTf) / (mf + mr)
+    ep = 2 * w * (a * mr * kTf + b * mf * kTr) / (mf + mr)
+    gr = Ir * (kTf / (2 * mf) + kTr / (2 * mr))
+    dr = Ir * (kTf / (2 * mf) - kTr / (2 * mr))
+    T = np.array([[gh, dh, 0, 0], [dp, ep, 0, 0], [0, 0, gr, dr], [0, 0, dr, gr]])
+
+    M = np.diag([ms, Iy, Ix, Ih, Ip, Ir, Iw])
+    K = np.zeros((7, 7))
+    Dm = np.zeros((7, 7))
+    K[0:3, 3:7] = Kb[0:3]
+    Dm[0:3, 3:7] = Db[0:3]
+    K[3:7, 3:7] = Cw @ Kb + T
+    K[3:7, 0:3] = -T[:, 0:3]
+    Dm[3:7, 3:7] = Cw @ Db
+    Lr = np.zeros((7, 4))
+    Lr[3:7] = -T
+    S = modal_shapes(p)
+    Bu = np.zeros((7, 4))
+    Bu[0:3] = -S[0:3]
+    Bu[3:7] = -Cw @ S if variant == "physical" else S
+
+    TF = np.linalg.inv(S.T)
+    Minv = np.diag(1 / np.diag(M))
+    A = np.block([[np.zeros((7, 7)), np.eye(7)], [-Minv @ K, -Minv @ Dm]])
+    B = np.vstack([np.zeros((7, 4)), Minv @ Bu])
+    L = np.vstack([np.zeros((7, 4)), Minv @ Lr @ TF])
+
+    # outputs
+    C = np.zeros((11, 14))
+    D = np.zeros((11, 4))
+    F = np.zeros((11, 4))
+    driver = np.array([1.0, -p.driver_x, p.driver_y])  # ad = h'' - xd p'' + yd r''
+    C[0] = driver @ A[7:10]
+    D[0] = driver @ B[7:10]
+    F[0] = driver @ L[7:10]
+    C[1:5, 3:7] = S.T                          # zs = TF^-1 [hs ps rs ws]
+    C[5] = C[1:5].mean(axis=0)
+    C[6:10, 0:3] = S.T[:, 0:3]                 # zt = TF^-1 ([h p r 0] - [hs ps rs ws]) - zr
+    C[6:10, 3:7] = -S.T
+    F[6:10] = -np.eye(4)
+    C[10], F[10] = C[6:10].mean(axis=0), F[6:10].mean(axis=0)
+    arrays = dict(A=A, B=B, L=L, C=C, D=D, F=F, TF=TF, M=M, K=K, Dm=Dm, Bu=Bu, Lr=Lr)
+    for arr in arrays.values():
+        arr.setflags(write=False)
+    return FullCar(params=p, variant=variant, **arrays)
+
+
+def newton_model(params: FullCarParams | None = None):
+    """The full car built directly from Newton's laws in body and wheel coordinates.
+
+    Coordinates ``q = [h, p, r, zw1, zw2, zw3, zw4]`` (body heave, pitch, roll at the c.g.; the four
+    wheel heights). Corner body height ``zb_i = h - x_i p + y_i r``, suspension deflection
+    ``zs_i = zb_i - zw_i``; springs ``k_i``, dampers ``b_i``, anti-roll bars on the front and rear relative
+    roll angles ``(zs2 - zs1)/tf`` and ``(zs3 - zs4)/tr``, tires ``kT_i (zw_i - zr_i)``; actuator ``u_i``
+    pulls body and wheel together.
+
+    Returns
+    -------
+    (Mq, Kq, Dq, Bq, Lq) : numpy.ndarray
+        ``Mq q'' + Dq q' + Kq q = Bq u + Lq zr``.
+    """
+    p = params or FullCarParams()
+    S = modal_shapes(p)
+    J = np.hstack([S.T[:, 0:3], -np.eye(4)])  # zs = J q
+    k = np.array([p.front_stiffness] * 2 + [p.rear_stiffness] * 2)
+    c = np.array([p.front_damping] * 2 + [p.rear_damping] * 2)
+    kT = np.array([p.front_tire_stiffness] * 2 + [p.rear_tire_stiffness] * 2)
+    roll_front = (J[1] - J[0]) / p.front_track
+    roll_rear = (J[2] - J[3]) / p.rear_track
+    Kq = J.T @ np.diag(k) @ J + p.front_antiroll_stiffness * np.outer(roll_front, roll_front) \
+        + p.rear_antiroll_stiffness * np.outer(roll_rear, roll_rear)
+    Kq[3:, 3:] += np.diag(kT)
+    Dq = J.T @ np.diag(c) @ J
+    Mq = np.diag([p.sprung_mass, p.pitch_inertia, p.roll_inertia, p.front_unsprung_mass, p.front_unsprung_mass,
+                  p.rear_unsprung_mass, p.rear_unsprung_mass])
+    Bq = -J.T
+    Lq = np.vstack([np.zeros((3, 4)), np.diag(kT)])
+    return Mq, Kq, Dq, Bq, Lq
+
+
+def modal_to_physical(params: FullCarParams | None = None) -> np.ndarray:
+    """``Tq`` (7 x 7) with ``q = Tq v``: from modal ``[h p r hs ps rs ws]`` to ``[h p r zw1..zw4]``."""
+    S = modal_shapes(params or FullCarParams())
+    Tq = np.zeros((7, 7))
+    Tq[0:3, 0:3] = np.eye(3)
+    Tq[3:7, 0:3] = S.T[:, 0:3]
+    Tq[3:7, 3:7] = -S.T
+    return Tq

@@ -1,0 +1,154 @@
+"""The full car, the road and the delayed-input covariance (thesis chapter 3)."""
+
+import numpy as np
+import pytest
+
+from suspension_lib import FullCar, FullCarParams, RillRoad, UnstableSystemError, rms_response
+from suspension_lib.full_car import OUTPUT_NAMES, modal_to_physical, newton_model
+from suspension_lib.random_response import (augmented_system, delayed_covariance, rms_frequency_domain,
+                                            rms_monte_carlo)
+from suspension_lib.road import iso8608_psd, rill_psd_one_sided_per_cycle
+
+THESIS, PHYSICAL = FullCar.thesis(), FullCar.physical()
+
+
+def test_public_shapes():
+    for car in (THESIS, PHYSICAL):
+        assert car.A.shape == (14, 14) and car.B.shape == (14, 4) and car.L.shape == (14, 4)
+        assert car.C.shape == (11, 14) and car.D.shape == (11, 4) and car.F.shape == (11, 4)
+        assert car.TF.shape == (4, 4)
+    assert FullCar.output_names == ("ad", "zs1", "zs2", "zs3", "zs4", "zsav", "zt1", "zt2", "zt3", "zt4", "ztav")
+
+
+def test_physical_variant_equals_newton_model():
+    Mq, Kq, Dq, Bq, Lq = newton_model()
+    T = np.kron(np.eye(2), modal_to_physical())
+    Aq = np.block([[np.zeros((7, 7)), np.eye(7)], [-np.linalg.solve(Mq, Kq), -np.linalg.solve(Mq, Dq)]])
+    Bq14 = np.vstack([np.zeros((7, 4)), np.linalg.solve(Mq, Bq)])
+    Lq14 = np.vstack([np.zeros((7, 4)), np.linalg.solve(Mq, Lq)])
+    np.testing.assert_allclose(T @ PHYSICAL.A @ np.linalg.inv(T), Aq, atol=1e-10 * np.abs(Aq).max())
+    np.testing.assert_allclose(T @ PHYSICAL.B, Bq14, atol=1e-12 * np.abs(Bq14).max())
+    np.testing.assert_allclose(T @ PHYSICAL.L, Lq14, atol=1e-12 * np.abs(Lq14).max())
+
+
+def test_thesis_variant_is_not_newtonian():
+    T = np.kron(np.eye(2), modal_to_physical())
+    Mq, Kq, Dq, Bq, Lq = newton_model()
+    Aq = np.block([[np.zeros((7, 7)), np.eye(7)], [-np.linalg.solve(Mq, Kq), -np.linalg.solve(Mq, Dq)]])
+    assert np.abs(T @ THESIS.A @ np.linalg.inv(T) - Aq).max() > 1e-3 * np.abs(Aq).max()
+
+
+def test_newton_model_matrices_are_symmetric():
+    Mq, Kq, Dq, Bq, Lq = newton_model()
+    np.testing.assert_allclose(Kq, Kq.T, atol=1e-9 * np.abs(Kq).max())
+    np.testing.assert_allclose(Dq, Dq.T, atol=1e-9 * np.abs(Dq).max())
+    assert np.all(np.linalg.eigvalsh(Kq) > 0) and np.all(np.linalg.eigvalsh(Dq) >= -1e-9)
+
+
+def test_actuator_is_action_reaction_in_the_physical_variant():
+    # a force pair between body and wheel exerts no net vertical force on the whole car
+    Mq, Kq, Dq, Bq, Lq = newton_model()
+    assert np.allclose(Bq[0] + Bq[3:].sum(axis=0), 0)
+
+
+def test_modal_transformation_inverts_the_shapes():
+    S_T = np.linalg.inv(THESIS.TF)
+    np.testing.assert_allclose(S_T[:, 0], 1)
+    np.testing.assert_allclose(S_T[:, 1], [-1.011, -1.011, 1.803, 1.803])
+
+
+@pytest.mark.parametrize("car, expected", [
+    (THESIS, [-1.16 + 6.21j, -2.80 + 7.70j, -2.83 + 10.45j, -16.39 + 67.42j, -23.27 + 68.10j,
+              -16.65 + 70.14j, -21.19 + 70.81j]),
+    (PHYSICAL, [-1.16 + 6.21j, -2.80 + 7.70j, -2.85 + 10.60j, -16.39 + 67.42j, -23.27 + 68.10j,
+                -16.67 + 70.56j, -23.04 + 68.73j]),
+])
+def test_eigenvalues_fig_3_3(car, expected):
+    eig = np.linalg.eigvals(car.A)
+    eig = eig[eig.imag > 0]
+    for e in expected:
+        assert np.min(np.abs(eig - e)) < 0.01, e  # printed to two decimals
+
+
+def test_mode_labels():
+    labels = [m.label for m in THESIS.modes()]
+    assert labels.count("body heave/pitch") == 2 and labels.count("body roll") == 1
+    assert labels.count("suspension heave/pitch") == 2 and labels.count("suspension roll/warp") == 2
+
+
+def test_lateral_symmetry_of_the_passive_response():
+    r = rms_response(THESIS)
+    assert r["zs1"] == pytest.approx(r["zs2"], rel=1e-9) and r["zs3"] == pytest.approx(r["zs4"], rel=1e-9)
+    assert r["zt1"] == pytest.approx(r["zt2"], rel=1e-9) and r["zt3"] == pytest.approx(r["zt4"], rel=1e-9)
+    assert r["power_W"] == 0.0
+
+
+def test_fig_3_6_thesis_variant():
+    r = rms_response(THESIS, speed_kmh=80.0)
+    got = [r["ad"], *(100 * r[k] for k in ("zs1", "zs3", "zsav", "zt1", "zt3", "ztav"))]
+    np.testing.assert_allclose(got, [0.995, 1.169, 0.916, 0.867, 0.487, 0.464, 0.305], atol=1.5e-3)
+
+
+def test_covariance_against_frequency_integral():
+    r = rms_response(PHYSICAL, speed_kmh=60.0)
+    fd = rms_frequency_domain(PHYSICAL, speed_kmh=60.0)
+    for name in OUTPUT_NAMES:
+        assert fd[name] == pytest.approx(r[name], rel=2e-3), name
+
+
+def test_covariance_against_monte_carlo():
+    r = rms_response(THESIS)
+    mc = rms_monte_carlo(THESIS, duration=150.0, seed=3)
+    for name in ("ad", "zsav", "ztav"):
+        assert mc[name] == pytest.approx(r[name], rel=0.06), name
+
+
+def test_ignoring_delay_or_correlation_changes_the_answer():
+    system = augmented_system(THESIS)
+    full = delayed_covariance(system)
+    for kwargs in ({"delay": False}, {"correlated": False}):
+        other = delayed_covariance(system, **kwargs)
+        assert not np.allclose(other, full, rtol=1e-3)
+
+
+def test_active_gain_power_and_errors():
+    G = np.zeros((4, 14))
+    G[:, 7] = -500.0  # body heave velocity feedback at every corner: u = -G x pushes the body against h'
+    r = rms_response(PHYSICAL, G)
+    assert r["power_W"] > 0 and r["power_hp"] == pytest.approx(r["power_W"] / 745.7)
+    with pytest.raises(ValueError, match="speed_kmh must be > 0"):
+        rms_response(THESIS, speed_kmh=0.0)
+    with pytest.raises(ValueError, match="gain must have shape"):
+        rms_response(THESIS, np.zeros((4, 13)))
+    with pytest.raises(ValueError, match="finite"):
+        rms_response(THESIS, np.full((4, 14), np.nan))
+    unstable = np.zeros((4, 14))
+    unstable[:, 7] = 1e5
+    with pytest.raises(UnstableSystemError):
+        rms_response(PHYSICAL, unstable)
+    with pytest.raises(TypeError, match="FullCar"):
+        rms_response("car")
+
+
+def test_params_validation():
+    with pytest.raises(ValueError, match="sprung_mass"):
+        FullCarParams(sprung_mass=-1)
+    with pytest.raises(ValueError, match="rear_antiroll_stiffness"):
+        FullCarParams(rear_antiroll_stiffness=-1)
+    with pytest.raises(ValueError, match="driver_x"):
+        FullCarParams(driver_x=float("inf"))
+    assert FullCarParams(driver_x=0.5).driver_x == 0.5
+
+
+def test_road_psd_and_iso_conversion():
+    road = RillRoad()
+    assert road.g2(1.522) == pytest.approx(1.138, abs=5e-4)
+    W = np.array([0.01, 1.0, 10.0])
+    expected = road.roughness / 1.75 * (1 / (0.09 + W**2) + 0.75 / (2.25 + W**2))
+    np.testing.assert_allclose(road.psd(W), expected)
+    n = np.array([0.1, 1.0])
+    np.testing.assert_allclose(iso8608_psd("C", n), [256e-6, 2.56e-6])
+    assert rill_psd_one_sided_per_cycle(road, [1.0])[0] > 0
+    with pytest.raises(ValueError, match="out_of_phase_factor"):
+        RillRoad(out_of_phase_factor=0)
+    assert 0 < road.coherence(1.0) < 1
