@@ -20,7 +20,7 @@ road (:meth:`RillRoad.thesis`).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -67,6 +67,13 @@ class RillRoad:
     def thesis(cls) -> "RillRoad":
         """The road of the thesis' printed numbers: out-of-phase amplitude halved."""
         return cls(out_of_phase_factor=0.5)
+
+    def matching_iso_class(self, road_class: str) -> "RillRoad":
+        """The same road shape, its roughness scaled so that its spectral density at n0 = 0.1 cycle/m equals
+        the ISO 8608 class centre (a way to drive the thesis' model over rougher or smoother roads)."""
+        target = iso8608_psd(road_class, 0.1)
+        current = rill_psd_one_sided_per_cycle(self, 0.1)
+        return replace(self, roughness=float(self.roughness * target / current))
 
     def g2(self, front_track: float) -> float:
         """``2 sqrt(alpha) / tf`` (eq. 3.25): 1.138 for the thesis' car."""

@@ -403,6 +403,18 @@ CLAIMS: dict[str, ThesisClaim] = {
                     "The active damper ... is shown to have performance superior to the conventional damper and which "
                     "approaches that of a fully-active system.",
                     "sec. 2.7, p. 59"),
+        # Chapter 3, the full car.
+        ThesisClaim("full_car.lateral_symmetry",
+                    "The r.m.s. values are identical at the left and right corners due to lateral symmetry of the "
+                    "vehicle (fig. 3.6).",
+                    "sec. 3.2.2, p. 83"),
+        ThesisClaim("full_car.mean_power_zero",
+                    "The mechanical power in an actuator can be either positive or negative ... The average or mean "
+                    "value of this power is always zero.",
+                    "sec. 3.3, p. 86"),
+        ThesisClaim("full_car.speed_trend",
+                    "[Fig. 3.5] The r.m.s. acceleration at the driver's seat rises with the vehicle speed.",
+                    "sec. 3.2.2, fig. 3.5, p. 83"),
         ThesisClaim("quarter_car.invariant_point",
                     "There is an invariant point in the acceleration transfer function at 10.6 Hz where the "
                     "gain is always 20 dB, ... no matter what the suspension stiffness and damping are, and "

@@ -134,3 +134,29 @@ def lqg_explorer(car: QuarterCar | None = None):
         "p": _log_slider("control penalty p", 1e-5, 1e-7, 1e-2, ""),
         "mu": _log_slider("sensor noise mu", 1e-6, 1e-10, 1e-2, ""),
     })
+
+
+def road_explorer(car=None):
+    """Speed slider and road choice for the full car's rms response (chapter 7)."""
+    import ipywidgets as widgets
+
+    from .figures.full_car import fig_rms_bars
+    from .full_car import FullCar
+    from .random_response import rms_response
+    from .road import RillRoad
+
+    car = car or FullCar.thesis()
+    roads = {"Rill, halved out-of-phase (thesis)": RillRoad.thesis(), "Rill, as printed": RillRoad()}
+    roads |= {f"ISO 8608 class {c} (Rill shape)": RillRoad.thesis().matching_iso_class(c) for c in "ABCD"}
+    reference = rms_response(car, speed_kmh=80.0, road=RillRoad.thesis())
+
+    def figure(speed_kmh, road):
+        r = rms_response(car, speed_kmh=speed_kmh, road=roads[road])
+        return fig_rms_bars({"thesis road, 80 km/h": reference, f"{road}, {speed_kmh:.0f} km/h": r},
+                            f"Passive full car ({car.variant} variant): rms at the driver's seat, suspension and tires")
+
+    return _explorer(figure, {
+        "speed_kmh": widgets.FloatSlider(value=80.0, min=10.0, max=160.0, step=5.0, description="speed (km/h)"),
+        "road": widgets.Dropdown(options=list(roads), value=next(iter(roads)), description="road",
+                                 layout={"width": "420px"}),
+    })
