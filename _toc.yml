@@ -8,6 +8,10 @@ parts:
       - file: chapters/03_velocity_feedback
       - file: chapters/04_lqg_ltr
       - file: chapters/05_comparison_semi_active
+  - caption: The full car (thesis chapter 3)
+    chapters:
+      - file: chapters/06_full_car_model
+      - file: chapters/07_random_road
   - caption: Reference
     chapters:
       - file: book/notation

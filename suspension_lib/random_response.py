@@ -77,14 +77,39 @@ def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, corre
         correlation does.
     """
     A0, L0, q = system.A0, system.L0, system.intensity
-    worst = float(np.max(np.linalg.eigvals(A0[:14, :14]).real))
+    n = A0.shape[0]
+    eigenvalues, V = np.linalg.eig(A0)
+    worst = float(np.max(eigenvalues.real))
     if worst >= 0:
         raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
                                   f"{worst:+.4g} rad/s): no steady rms exists")
+    cross_in = np.outer(L0[:, 0], L0[:, 2]) + np.outer(L0[:, 1], L0[:, 3])
+    # Fast path: one eigendecomposition gives both Phi = expm(A0 d) and the Lyapunov solution,
+    # P = V [Qt_ij / -(l_i + conj(l_j))] V^H with Qt = V^-1 Q V^-H. It is used only when V is well
+    # conditioned and the result passes the residual check; otherwise the Schur-based route below.
+    try:
+        Vinv = np.linalg.inv(V)
+        well_conditioned = np.linalg.norm(V, 1) * np.linalg.norm(Vinv, 1) < 1e8
+    except np.linalg.LinAlgError:
+        well_conditioned = False
+    if well_conditioned:
+        Q = L0 @ L0.T
+        if correlated:
+            Phi = ((V * np.exp(eigenvalues * system.delay)) @ Vinv).real if delay else np.eye(n)
+            cross = Phi @ cross_in
+            Q = Q + cross + cross.T
+        Q = q * Q
+        Qt = Vinv @ Q @ Vinv.conj().T
+        X = Qt / -(eigenvalues[:, None] + eigenvalues.conj()[None, :])
+        P = (V @ X @ V.conj().T).real
+        P = 0.5 * (P + P.T)
+        residual = np.linalg.norm(A0 @ P + P @ A0.T + Q)
+        if residual <= 1e-8 * (2 * np.linalg.norm(A0) * np.linalg.norm(P) + np.linalg.norm(Q)):
+            return P
     Q = L0 @ L0.T
     if correlated:
-        Phi = scipy.linalg.expm(A0 * system.delay) if delay else np.eye(A0.shape[0])
-        cross = Phi @ (np.outer(L0[:, 0], L0[:, 2]) + np.outer(L0[:, 1], L0[:, 3]))
+        Phi = scipy.linalg.expm(A0 * system.delay) if delay else np.eye(n)
+        cross = Phi @ cross_in
         Q = Q + cross + cross.T
     return solve_lyapunov(A0, q * Q)
 

@@ -152,3 +152,17 @@ def test_road_psd_and_iso_conversion():
     with pytest.raises(ValueError, match="out_of_phase_factor"):
         RillRoad(out_of_phase_factor=0)
     assert 0 < road.coherence(1.0) < 1
+
+
+def test_fast_covariance_equals_schur_route():
+    import scipy.linalg
+
+    from suspension_lib.covariance import solve_lyapunov
+
+    for car in (THESIS, PHYSICAL):
+        s = augmented_system(car, speed_kmh=50.0)
+        L0 = s.L0
+        Phi = scipy.linalg.expm(s.A0 * s.delay)
+        cross = Phi @ (np.outer(L0[:, 0], L0[:, 2]) + np.outer(L0[:, 1], L0[:, 3]))
+        P_ref = solve_lyapunov(s.A0, s.intensity * (L0 @ L0.T + cross + cross.T))
+        np.testing.assert_allclose(delayed_covariance(s), P_ref, rtol=1e-7, atol=1e-12 * np.abs(P_ref).max())
