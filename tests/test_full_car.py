@@ -166,3 +166,23 @@ def test_fast_covariance_equals_schur_route():
         cross = Phi @ (np.outer(L0[:, 0], L0[:, 2]) + np.outer(L0[:, 1], L0[:, 3]))
         P_ref = solve_lyapunov(s.A0, s.intensity * (L0 @ L0.T + cross + cross.T))
         np.testing.assert_allclose(delayed_covariance(s), P_ref, rtol=1e-7, atol=1e-12 * np.abs(P_ref).max())
+
+
+def test_modal_matrices_structure():
+    for car in (THESIS, PHYSICAL):
+        assert np.allclose(car.M, np.diag(np.diag(car.M))) and np.all(np.diag(car.M) > 0)
+        hp, rw = [0, 1, 3, 4], [2, 5, 6]
+        for matrix in (car.K, car.Dm):
+            assert np.all(matrix[np.ix_(hp, rw)] == 0) and np.all(matrix[np.ix_(rw, hp)] == 0)
+        # the body feels the suspension through the symmetric modal stiffness block
+        block = car.K[0:3, 3:6]
+        np.testing.assert_allclose(block[0:2, 0:2], block[0:2, 0:2].T)
+    assert THESIS.M[5, 5] == pytest.approx(88.10, abs=0.005)
+    assert PHYSICAL.M[5, 5] == pytest.approx(86.41, abs=0.005)
+
+
+def test_road_variant_defaults():
+    assert rms_response(THESIS)["zs1"] == pytest.approx(rms_response(THESIS, road=RillRoad.thesis())["zs1"])
+    assert rms_response(PHYSICAL)["zs1"] == pytest.approx(rms_response(PHYSICAL, road=RillRoad())["zs1"])
+    # the averages do not depend on the out-of-phase amplitude
+    assert rms_response(THESIS, road=RillRoad())["zsav"] == pytest.approx(rms_response(THESIS)["zsav"], rel=1e-9)

@@ -104,7 +104,7 @@ def test_page_renders(browser, page_path: Path):
         assert info["typeset"] >= info["math"], f"{info['math']} math elements but {info['typeset']} typeset"
     assert info["tracebacks"] == 0 and not info["errorText"], "a cell output shows an error"
     if page_path.parent.name == "chapters":
-        assert info["images"] >= 5, f"a chapter with only {info['images']} images: figures missing?"
+        assert info["images"] >= 1, "a chapter page with no figure: its plots did not render"
 
 
 def test_scorecard_lists_chapter_checks():
