@@ -12,6 +12,9 @@ parts:
     chapters:
       - file: chapters/06_full_car_model
       - file: chapters/07_random_road
+  - caption: Full-car control (thesis chapter 4)
+    chapters:
+      - file: chapters/09_lqr_penalty_studies
   - caption: Reference
     chapters:
       - file: book/notation

@@ -213,3 +213,13 @@ def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Rill
     y = states[skip:] @ C0.T
     sums = np.mean(y**2, axis=0)
     return {name: float(np.sqrt(v)) for name, v in zip(OUTPUT_NAMES, sums)}
+
+
+def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None) -> float:
+    """Rms vertical acceleration of the sprung mass at its c.g., ``h''`` (m/s^2), as in fig. 4.13."""
+    system = augmented_system(car, gain, speed_kmh, road)
+    P = delayed_covariance(system)
+    G = np.zeros((4, 14)) if gain is None else np.asarray(gain, dtype=float)
+    road = road or (RillRoad.thesis() if car.variant == "thesis" else RillRoad())
+    row = np.concatenate([car.A[7] - car.B[7] @ G, car.L[7] @ road.xf(car.params.front_track, car.params.rear_track)])
+    return float(np.sqrt(max(row @ P @ row, 0.0)))

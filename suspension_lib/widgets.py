@@ -160,3 +160,28 @@ def road_explorer(car=None):
         "road": widgets.Dropdown(options=list(roads), value=next(iter(roads)), description="road",
                                  layout={"width": "420px"}),
     })
+
+
+def penalty_explorer(car=None):
+    """Sliders for the four LQR penalties of the full car (chapter 9): rms outputs and power."""
+    from .design.full_car_lqr import evaluate
+    from .figures.full_car import fig_rms_bars
+    from .full_car import FullCar
+    from .random_response import rms_response
+
+    car = car or FullCar.thesis()
+    passive = rms_response(car)
+
+    def figure(p1, p2, p3, p4):
+        result = evaluate(car, [p1, p2, p3, p4])
+        return fig_rms_bars({"passive": passive, f"LQR ({result.power_hp:.3f} hp)": result.rms},
+                            f"Full-car LQR, p = ({p1:.3g}, {p2:.3g}, {p3:.3g}, {p4:.3g}): ad "
+                            f"{result.percent['ad']:.0f} %, zsav {result.percent['zsav']:.0f} %, "
+                            f"ztav {result.percent['ztav']:.0f} % of passive")
+
+    return _explorer(figure, {
+        "p1": _log_slider("p1 (ad)", 140.0, 1e-4, 1e7, ""),
+        "p2": _log_slider("p2 (zsav)", 400.0, 1.0, 1e9, ""),
+        "p3": _log_slider("p3 (ztav)", 4e4, 1.0, 1e8, ""),
+        "p4": _log_slider("p4 (force)", 1e-3, 1e-5, 1.0, ""),
+    })

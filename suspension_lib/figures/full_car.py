@@ -92,3 +92,50 @@ def fig_rms_bars(results: dict, title: str, axes=None):
     axes[-1].legend(fontsize=8)
     axes[0].figure.suptitle(title)
     return axes[0].figure
+
+
+def penalty_sweep_figure(results, title: str, outputs=("ad", "zsav", "ztav"), ax=None):
+    """Outputs in percent of passive against actuator power along an LQR penalty sweep (figs. 4.12, 4.15)."""
+    ax = new_axes(ax, figsize=(7.2, 4.6))
+    power = [r.power_hp for r in results]
+    for output in outputs:
+        ax.plot(power, [r.percent[output] for r in results], marker="o", markersize=3, label=output)
+    ax.axhline(100, color="k", linewidth=0.8, linestyle="--", label="passive")
+    ax.set(xlabel="power (hp)", ylabel="rms, percent of passive", title=title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return ax.figure
+
+
+def fig_4_12_driver_isolation(results):
+    """Fig. 4.12: improvement of driver's isolation by the LQR (p1 varied; p2 = 400, p3 = 4e4, p4 = 1e-3)."""
+    return penalty_sweep_figure(results, "Fig. 4.12: driver's isolation by the LQR (p1 from 2 to 5e6)")
+
+
+def fig_4_13_cg_acceleration(results):
+    """Fig. 4.13: vertical acceleration of the c.g. along the same sweep."""
+    return penalty_sweep_figure(results, "Fig. 4.13: vertical acceleration of the c.g. in the LQR", outputs=("cg", "ad"))
+
+
+def fig_4_15_suspension_deflection(results):
+    """Fig. 4.15: improvement of average suspension deflection (p2 varied; p1 = 5e-4, p3 = 1.6e5, p4 = 0.01)."""
+    return penalty_sweep_figure(results, "Fig. 4.15: average suspension deflection by the LQR (p2 from 5e5 to 6e8)")
+
+
+def fig_minimum_power_curves(curves: dict, sweeps: dict):
+    """The minimum-power curves (solid) against the thesis' one-parameter sweeps (dots), one panel per output."""
+    fig, axes = plt.subplots(1, len(curves), figsize=(5 * len(curves), 4.2), layout="constrained")
+    for ax, (target, points) in zip(np.atleast_1d(axes), curves.items()):
+        ok = [p for p in points if p.result is not None]
+        ax.plot([p.result.power_hp for p in ok], [p.result.percent[target] for p in ok], "-o", color="C3",
+                label="least power (optimised over p1, p2, p3)")
+        sweep = sweeps.get(target, [])
+        others = [o for o in ("ad", "zsav", "ztav") if o != target]
+        feasible = [r for r in sweep if all(r.percent[o] <= 100 for o in others)]
+        ax.plot([r.power_hp for r in feasible], [r.percent[target] for r in feasible], ".", color="0.4",
+                label="thesis' sweep (others <= passive)")
+        ax.set(xlabel="power (hp)", ylabel=f"{target}, percent of passive", title=f"least power to improve {target}")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("Minimum-power curves: the other two penalised outputs kept at or below passive")
+    return fig
