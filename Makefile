@@ -50,6 +50,7 @@ lab: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python bench/bench_frequency_response.py
 	$(BIN)/python bench/bench_rms_response.py
+	$(BIN)/python bench/bench_full_car_control.py
 
 clean:
 	rm -rf _build chapters/_checks

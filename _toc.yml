@@ -14,6 +14,7 @@ parts:
       - file: chapters/07_random_road
   - caption: Full-car control (thesis chapter 4)
     chapters:
+      - file: chapters/08_pole_placement
       - file: chapters/09_lqr_penalty_studies
   - caption: Reference
     chapters:

@@ -42,8 +42,14 @@ class AugmentedRoadSystem:
     delay: float          # d (s)
 
 
-def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None) -> AugmentedRoadSystem:
-    """Build the augmented vehicle-and-road system (eqs. 3.27-3.28) for ``u = -gain @ x``."""
+def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
+                     closed_loop=None) -> AugmentedRoadSystem:
+    """Build the augmented vehicle-and-road system (eqs. 3.27-3.28) for ``u = -gain @ x``.
+
+    ``closed_loop`` (14 x 14), if given, replaces ``A - B gain`` as the vehicle's closed-loop matrix and the
+    driver's acceleration is read from its rows (the thesis' evaluation of a *designed* matrix, sec. 4.1);
+    ``gain`` then only serves the power.
+    """
     if not isinstance(car, FullCar):
         raise TypeError(f"car must be a FullCar, got {type(car).__name__}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
@@ -53,10 +59,17 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
     p = car.params
     XF = road.xf(p.front_track, p.rear_track)
     Ar, Gr = road.filter_matrices(speed, p.front_track)
-    Acl = car.A - car.B @ G
+    if closed_loop is None:
+        Acl = car.A - car.B @ G
+        Ccl = car.C - car.D @ G
+    else:
+        Acl = finite_array("closed_loop", closed_loop, (14, 14))
+        Ccl = np.array(car.C, dtype=float)
+        driver = np.array([1.0, -p.driver_x, p.driver_y])
+        Ccl[0] = driver @ Acl[7:10]
     A0 = np.block([[Acl, car.L @ XF], [np.zeros((4, 14)), Ar]])
     L0 = np.vstack([np.zeros((14, 4)), Gr])
-    C0 = np.hstack([car.C - car.D @ G, car.F @ XF])
+    C0 = np.hstack([Ccl, car.F @ XF])
     U0 = np.hstack([-G, np.zeros((4, 4))])
     S = modal_shapes(p)
     V0 = np.zeros((4, 18))
@@ -114,7 +127,8 @@ def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, corre
     return solve_lyapunov(A0, q * Q)
 
 
-def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None) -> dict:
+def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None, *,
+                 closed_loop=None) -> dict:
     """Rms of the 11 outputs and the actuator power for a random road (eqs. 3.29-3.35).
 
     Parameters
@@ -138,11 +152,13 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
     Raises
     ------
     UnstableSystemError
-        If ``A - B gain`` is not stable.
+        If ``A - B gain`` (or ``closed_loop``) is not stable.
+    closed_loop : array_like, shape (14, 14), optional
+        Evaluate this closed-loop matrix instead of ``A - B gain`` (see :func:`augmented_system`).
     ValueError
         For a speed <= 0, a gain of the wrong shape or non-finite values.
     """
-    system = augmented_system(car, gain, speed_kmh, road)
+    system = augmented_system(car, gain, speed_kmh, road, closed_loop=closed_loop)
     P = delayed_covariance(system)
     return _summarise(system, P)
 

@@ -7,6 +7,7 @@ chapter can show the same figure statically beside it.
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
+import numpy as np
 
 from .figures.passive import fig_parameter_comparison
 from .passive import damping_ratio
@@ -185,3 +186,41 @@ def penalty_explorer(car=None):
         "p3": _log_slider("p3 (ztav)", 4e4, 1.0, 1e8, ""),
         "p4": _log_slider("p4 (force)", 1e-3, 1e-5, 1.0, ""),
     })
+
+
+def placement_explorer(car=None):
+    """Body and suspension heave frequency and damping for the thesis' pole placement (chapter 8)."""
+    from .design.pole_placement import heave_design, heave_percentages
+    from .full_car import FullCar
+
+    car = car or FullCar.thesis()
+
+    def figure(body_wn, body_zeta, susp_wn, susp_zeta):
+        design = heave_design(car, (susp_wn, susp_zeta), (body_wn, body_zeta))
+        thesis_eval = heave_percentages(car, design.gain, design.designed)
+        realized_max = float(np.max(np.linalg.eigvals(design.realized).real))
+        fig, ax = plt.subplots(figsize=(8, 3.8), layout="constrained")
+        keys = ("ad", "zs_front", "zs_rear", "zt_front", "zt_rear")
+        ax.bar(range(5), [thesis_eval[k] for k in keys], color="C0")
+        ax.axhline(100, color="k", linestyle="--", linewidth=0.8)
+        ax.set_xticks(range(5), keys)
+        ax.set_ylabel("percent of passive (designed A)")
+        ax.set_title(f"power {thesis_eval['power_hp']:.2f} hp; realised loop Ap - BG: largest real part "
+                     f"{realized_max:+.1f} rad/s ({'unstable' if realized_max >= 0 else 'stable'})")
+        return fig
+
+
+    return _explorer(figure, {
+        "body_wn": _log_slider("body heave wn (rad/s)", 10.0, 4.0, 14.0, "rad/s"),
+        "body_zeta": widgets_float("body heave zeta", 1.0),
+        "susp_wn": _log_slider("suspension heave wn (rad/s)", 100.0, 40.0, 140.0, "rad/s"),
+        "susp_zeta": widgets_float("suspension heave zeta", 1.0),
+    })
+
+
+def widgets_float(description: str, value: float):
+    """A damping-ratio slider from 0.1 to 1."""
+    import ipywidgets as widgets
+
+    return widgets.FloatSlider(value=value, min=0.1, max=1.0, step=0.05, description=description,
+                               style={"description_width": "170px"}, layout={"width": "520px"})

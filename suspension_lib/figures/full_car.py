@@ -139,3 +139,32 @@ def fig_minimum_power_curves(curves: dict, sweeps: dict):
         ax.legend(fontsize=7)
     fig.suptitle("Minimum-power curves: the other two penalised outputs kept at or below passive")
     return fig
+
+
+def placement_sweep_figure(sweep, title: str):
+    """Figs. 4.2-4.10: each output against damping ratio, one line per natural frequency."""
+    panels = (("ad", "driver's acceleration (%)"), ("zs_front", "front suspension deflection (%)"),
+              ("zs_rear", "rear suspension deflection (%)"), ("zt_front", "front tire deflection (%)"),
+              ("zt_rear", "rear tire deflection (%)"), ("power_hp", "power (hp)"))
+    fig, axes = plt.subplots(2, 3, figsize=(14, 7.5), layout="constrained")
+    colours = plt.cm.viridis(np.linspace(0, 0.95, len(sweep.frequencies)))
+    for ax, (key, label) in zip(axes.flat, panels):
+        for row, wn, c in zip(sweep.values[key], sweep.frequencies, colours):
+            ax.plot(sweep.dampings, row, color=c, label=f"{wn:g} rad/s")
+        if key != "power_hp":
+            ax.axhline(100, color="k", linewidth=0.8, linestyle="--")
+        ax.set(xlabel="damping ratio", ylabel=label)
+        ax.grid(True, alpha=0.3)
+    axes[0, 0].legend(fontsize=7, ncol=2)
+    fig.suptitle(title)
+    return fig
+
+
+def fig_4_2_to_4_6_suspension_sweep(sweep):
+    """Figs. 4.2-4.6: suspension-heave pole placement (damping 0.1-1.0 at 40-140 rad/s, body poles fixed)."""
+    return placement_sweep_figure(sweep, "Figs. 4.2-4.6: suspension heave pole placement (body heave at -1.66 +- 6.68j)")
+
+
+def fig_4_7_to_4_10_body_sweep(sweep):
+    """Figs. 4.7-4.10: body-heave pole placement (damping 0.1-1.0 at 4-12 rad/s, suspension poles fixed)."""
+    return placement_sweep_figure(sweep, "Figs. 4.7-4.10: body heave pole placement (suspension heave at -18.86 +- 67.87j)")

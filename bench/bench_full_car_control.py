@@ -1,0 +1,91 @@
+"""Benchmark: a whole pole-placement sweep (figs. 4.2-4.6, 110 designs) and the minimum-power search, against
+a straightforward loop of python-control calls in the same run.
+
+Straightforward route, per design: ``control.lyap`` and ``scipy.linalg.expm`` for the covariance, and for the
+LQR ``control.lqr``; nothing reused between designs. Both routes must agree (1e-8 relative). Run with
+``make bench``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from types import SimpleNamespace
+
+import control
+import numpy as np
+import scipy.linalg
+
+from suspension_lib import FullCar
+from suspension_lib.design import pole_placement as pp
+from suspension_lib.design.full_car_lqr import evaluate, minimum_power_curve, penalty_sweep
+from suspension_lib.full_car import OUTPUT_NAMES
+from suspension_lib.random_response import augmented_system
+
+FREQS, DAMPS = np.arange(40.0, 141.0, 10.0), np.round(np.arange(0.1, 1.01, 0.1), 2)
+
+
+def covariance_rms(s):
+    L0 = s.L0
+    Phi = scipy.linalg.expm(s.A0 * s.delay)
+    cross = Phi @ (np.outer(L0[:, 0], L0[:, 2]) + np.outer(L0[:, 1], L0[:, 3]))
+    P = control.lyap(s.A0, s.intensity * (L0 @ L0.T + cross + cross.T))
+    return dict(zip(OUTPUT_NAMES, np.sqrt(np.diag(s.C0 @ P @ s.C0.T))))
+
+
+def straightforward_sweep(car):
+    out = np.empty((FREQS.size, DAMPS.size))
+    passive = covariance_rms(augmented_system(car))
+    for i, wn in enumerate(FREQS):
+        for j, z in enumerate(DAMPS):
+            A = pp.place_suspension(pp.decoupled_matrix(car), pp.poles_of(wn, z))
+            G = np.linalg.pinv(car.B) @ (car.A - A)
+            out[i, j] = 100 * covariance_rms(augmented_system(car, G, closed_loop=A))["ad"] / passive["ad"]
+    return out
+
+
+def straightforward_lqr(car, penalties):
+    idx = [OUTPUT_NAMES.index(n) for n in ("ad", "zsav", "ztav")]
+    Cp, Dp = car.C[idx], car.D[idx]
+    W = np.diag(penalties[:3])
+    Q, R = Cp.T @ W @ Cp, Dp.T @ W @ Dp + penalties[3] * np.eye(4)
+    K, _, _ = control.lqr(car.A, car.B, (Q + Q.T) / 2, (R + R.T) / 2, Cp.T @ W @ Dp)  # lqr demands exact symmetry
+    return covariance_rms(augmented_system(car, K))
+
+
+def timed(fn):
+    start = time.perf_counter()
+    value = fn()
+    return value, time.perf_counter() - start
+
+
+def main() -> int:
+    car = FullCar.thesis()
+    ours, t_ours = timed(lambda: pp.placement_sweep(car, "suspension", FREQS, DAMPS))
+    theirs, t_theirs = timed(lambda: straightforward_sweep(car))
+    error = float(np.max(np.abs(ours.values["ad"] / theirs - 1)))
+    print(f"pole-placement sweep, {FREQS.size * DAMPS.size} designs (figs. 4.2-4.6)")
+    print(f"  suspension_lib: {t_ours * 1e3:8.1f} ms   straightforward: {t_theirs * 1e3:8.1f} ms   "
+          f"ratio {t_theirs / t_ours:5.2f} x   (largest relative difference {error:.1e})")
+
+    p = np.array([140.0, 400.0, 4e4, 1e-3])
+    a = evaluate(car, p).rms
+    b = straightforward_lqr(car, p)
+    error_lqr = max(abs(a[k] / b[k] - 1) for k in OUTPUT_NAMES)
+    n = 50
+    _, t_eval = timed(lambda: [evaluate(car, p) for _ in range(n)])
+    _, t_eval_ref = timed(lambda: [straightforward_lqr(car, p) for _ in range(n)])
+    print("one LQR design evaluated on the random road (the unit of the minimum-power search)")
+    print(f"  suspension_lib: {t_eval / n * 1e3:8.3f} ms   straightforward: {t_eval_ref / n * 1e3:8.3f} ms   "
+          f"ratio {t_eval_ref / t_eval:5.2f} x   (largest relative difference {error_lqr:.1e})")
+
+    seeds = [r.penalties for r in penalty_sweep(car, [2.0, 400.0, 4e4, 1e-3], 0, np.geomspace(2.0, 5e6, 21))]
+    curve, t_curve = timed(lambda: minimum_power_curve(car, "ad", [80.0, 60.0, 46.0, 30.0, 10.0], seeds=seeds))
+    evaluations = curve[-1].evaluations
+    print(f"minimum-power curve for ad, 5 levels: {t_curve:6.2f} s, {evaluations} designs evaluated; with the "
+          f"straightforward evaluation it would take about {evaluations * t_eval_ref / n:6.2f} s")
+    return 0 if error < 1e-8 and error_lqr < 1e-6 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
