@@ -525,6 +525,10 @@ CLAIMS: dict[str, ThesisClaim] = {
         ThesisClaim("placement.gain_achieves_design",
                     "Once the elements of matrix A are determined to give the desired pole locations, the gain matrix G "
                     "required to achieve such A is G = (B'B)^-1 B' (Ap - A) (eq. 4.6).", "sec. 4.1.1, p. 91"),
+        ThesisClaim("placement.decoupling_is_passive",
+                    "The elements A(8,1), A(8,8), A(11,8) are zero in the passive system and they remain zero after "
+                    "decoupling. Thus in a pure decoupling procedure, no active control is required. The feedback "
+                    "gains of absolute body velocity and displacement in Gd are zero.", "sec. 4.1.1, p. 89"),
         ThesisClaim("placement.damping_one_ad",
                     "At 1.0 damping [of the suspension mode], the acceleration was reduced to about 70% or 80% of the "
                     "passive value (fig. 4.2).", "sec. 4.1.3, p. 95"),
