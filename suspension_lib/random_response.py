@@ -42,6 +42,13 @@ class AugmentedRoadSystem:
     delay: float          # d (s)
 
 
+def _default_road(car: FullCar, road: RillRoad | None) -> RillRoad:
+    """``road``, or the variant's own road convention: halved out-of-phase amplitude for the thesis variant."""
+    if road is not None:
+        return road
+    return RillRoad.thesis() if car.variant == "thesis" else RillRoad()
+
+
 def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
                      closed_loop=None) -> AugmentedRoadSystem:
     """Build the augmented vehicle-and-road system (eqs. 3.27-3.28) for ``u = -gain @ x``.
@@ -53,8 +60,7 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
     if not isinstance(car, FullCar):
         raise TypeError(f"car must be a FullCar, got {type(car).__name__}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
-    if road is None:
-        road = RillRoad.thesis() if car.variant == "thesis" else RillRoad()
+    road = _default_road(car, road)
     G = np.zeros((4, 14)) if gain is None else finite_array("gain", gain, (4, 14))
     p = car.params
     XF = road.xf(p.front_track, p.rear_track)
@@ -97,6 +103,14 @@ def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, corre
         raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
                                   f"{worst:+.4g} rad/s): no steady rms exists")
     cross_in = np.outer(L0[:, 0], L0[:, 2]) + np.outer(L0[:, 1], L0[:, 3])
+
+    def noise_term(phi):
+        Q = L0 @ L0.T
+        if correlated:
+            cross = (phi if delay else np.eye(n)) @ cross_in
+            Q = Q + cross + cross.T
+        return q * Q
+
     # Fast path: one eigendecomposition gives both Phi = expm(A0 d) and the Lyapunov solution,
     # P = V [Qt_ij / -(l_i + conj(l_j))] V^H with Qt = V^-1 Q V^-H. It is used only when V is well
     # conditioned and the result passes the residual check; otherwise the Schur-based route below.
@@ -106,12 +120,7 @@ def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, corre
     except np.linalg.LinAlgError:
         well_conditioned = False
     if well_conditioned:
-        Q = L0 @ L0.T
-        if correlated:
-            Phi = ((V * np.exp(eigenvalues * system.delay)) @ Vinv).real if delay else np.eye(n)
-            cross = Phi @ cross_in
-            Q = Q + cross + cross.T
-        Q = q * Q
+        Q = noise_term(((V * np.exp(eigenvalues * system.delay)) @ Vinv).real)
         Qt = Vinv @ Q @ Vinv.conj().T
         X = Qt / -(eigenvalues[:, None] + eigenvalues.conj()[None, :])
         P = (V @ X @ V.conj().T).real
@@ -119,12 +128,7 @@ def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, corre
         residual = np.linalg.norm(A0 @ P + P @ A0.T + Q)
         if residual <= 1e-8 * (2 * np.linalg.norm(A0) * np.linalg.norm(P) + np.linalg.norm(Q)):
             return P
-    Q = L0 @ L0.T
-    if correlated:
-        Phi = scipy.linalg.expm(A0 * system.delay) if delay else np.eye(n)
-        cross = Phi @ cross_in
-        Q = Q + cross + cross.T
-    return solve_lyapunov(A0, q * Q)
+    return solve_lyapunov(A0, noise_term(scipy.linalg.expm(A0 * system.delay)))
 
 
 def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None, *,
@@ -219,7 +223,6 @@ def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Rill
     Ad, Bd = E[:nx, :nx], E[:nx, nx:]
     forcing = w @ Bd.T
     x = np.zeros(nx)
-    sums = np.zeros(11)
     skip = int(5.0 / dt)
     C0 = system.C0
     states = np.empty((n, nx))
@@ -227,8 +230,8 @@ def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Rill
         states[k] = x
         x = Ad @ x + forcing[k]
     y = states[skip:] @ C0.T
-    sums = np.mean(y**2, axis=0)
-    return {name: float(np.sqrt(v)) for name, v in zip(OUTPUT_NAMES, sums)}
+    mean_squares = np.mean(y**2, axis=0)
+    return {name: float(np.sqrt(v)) for name, v in zip(OUTPUT_NAMES, mean_squares)}
 
 
 def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None) -> float:
@@ -236,6 +239,6 @@ def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: 
     system = augmented_system(car, gain, speed_kmh, road)
     P = delayed_covariance(system)
     G = np.zeros((4, 14)) if gain is None else np.asarray(gain, dtype=float)
-    road = road or (RillRoad.thesis() if car.variant == "thesis" else RillRoad())
+    road = _default_road(car, road)
     row = np.concatenate([car.A[7] - car.B[7] @ G, car.L[7] @ road.xf(car.params.front_track, car.params.rear_track)])
     return float(np.sqrt(max(row @ P @ row, 0.0)))

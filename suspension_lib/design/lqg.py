@@ -197,7 +197,6 @@ def loop_transfer_recovery(plant, measured_state: str, noise_intensity: float, r
 
     Cm = plant.measurement_matrix(measured_state)
     kf = kalman_filter(plant.A, plant.L, Cm, noise_intensity)
-    n = plant.A.shape[0]
     f = np.atleast_1d(np.asarray(frequency_hz, float))
     target = frequency_response(LinearSystem(plant.A, kf.gain, Cm, [[0.0]]), f)[0, 0]
     g_plant = frequency_response(LinearSystem(plant.A, plant.B, Cm, [[0.0]]), f)[0, 0]
@@ -207,5 +206,4 @@ def loop_transfer_recovery(plant, measured_state: str, noise_intensity: float, r
         G = lqr(plant.A, plant.B, Cm.T @ Cm, [[rho]], rtol=1e-5).gain
         K = LinearSystem(plant.A - plant.B @ G - kf.gain @ Cm, kf.gain, G, [[0.0]])
         loops.append(g_plant * frequency_response(K, f)[0, 0])
-    del n
     return target, np.array(loops)

@@ -119,7 +119,7 @@ class HeaveDesign:
     designed: np.ndarray      # the thesis' designed A (14 x 14)
     gain: np.ndarray          # pinv(B) (Ap - A)
     realized: np.ndarray      # Ap - B G
-    residual: float           # ||realized - designed|| / ||designed - Ap||... relative to the designed A
+    residual: float           # ||realized - designed|| / ||designed||
 
 
 def heave_design(car: FullCar, suspension=None, body=None) -> HeaveDesign:
