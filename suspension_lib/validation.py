@@ -224,6 +224,23 @@ def finite_array(name: str, value, shape: tuple | None = None, dtype=float) -> n
     return array
 
 
+def positive_array(name: str, value, shape: tuple | None = None, *, what: str = "") -> np.ndarray:
+    """:func:`finite_array` whose entries must all be > 0 (penalties, weights, intensities).
+
+    ``what`` names the entries in the message, e.g. ``"(p1, p2, p3, p4)"``.
+
+    Examples
+    --------
+    >>> positive_array("penalties", [1.0, 2.0], (2,)).tolist()
+    [1.0, 2.0]
+    """
+    array = finite_array(name, value, shape)
+    if np.any(array <= 0):
+        label = f"{name} {what}".strip()
+        raise ValueError(f"{label} must all be > 0, got {array.tolist()}")
+    return array
+
+
 def integer(name: str, value) -> int:
     """Return ``value`` as an int; it must be an integer (``numbers.Integral``, not bool, not 2.0).
 

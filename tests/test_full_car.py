@@ -302,3 +302,26 @@ def test_force_sign_follows_the_quarter_car():
     assert THESIS.C[1, 3:7] @ THESIS.B[10:14, 0] < 0
     Mq, Kq, Dq, Bq, Lq = newton_model()
     assert Bq[0, 0] > 0 and Bq[3, 0] < 0
+
+
+def test_constructor_builds_from_params_and_variant():
+    """``FullCar(FullCarParams())`` is the thesis car; ``variant`` selects the physical one (issue 8)."""
+    import numpy as np
+    from suspension_lib.full_car import FullCar, FullCarParams
+
+    assert np.array_equal(FullCar(FullCarParams()).A, FullCar.thesis().A)
+    assert np.array_equal(FullCar().A, FullCar.thesis().A)
+    physical = FullCar(FullCarParams(), variant="physical")
+    assert physical.variant == "physical" and np.array_equal(physical.B, FullCar.physical().B)
+
+
+def test_constructor_refuses_partial_matrices_by_name():
+    import pytest
+    from suspension_lib.full_car import FullCar
+
+    with pytest.raises(TypeError, match="missing"):
+        FullCar(A=FullCar().A)
+    with pytest.raises(TypeError, match="unexpected"):
+        FullCar(G=1)
+    with pytest.raises(ValueError, match="variant"):
+        FullCar(variant="newton")

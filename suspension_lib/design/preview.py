@@ -54,7 +54,7 @@ import scipy.linalg
 import scipy.signal
 
 from .lqr import LQRDesign, lqr, output_weighted_lqr
-from ..validation import InputTypeError, require_plant
+from ..validation import InputTypeError, positive_array, require_plant
 
 __all__ = [
     "PreviewDesign", "preview_design", "preview_kernel", "preview_cost", "preview_cost_ratio",
@@ -825,7 +825,7 @@ def full_car_preview_design(car, penalties, speed_kmh: float = 80.0, *, mode: st
     FullCarPreview
         The design on the 18 states ``[x (14), xi (4)]`` (gain (4, 18)), its augmented system and channels.
     """
-    from ..full_car.lqr_studies import PENALIZED_OUTPUTS, _penalties
+    from ..full_car.lqr_studies import PENALIZED_OUTPUTS
     from ..full_car.model import OUTPUT_NAMES, FullCar
     from ..full_car.random_response import augmented_system
 
@@ -833,7 +833,7 @@ def full_car_preview_design(car, penalties, speed_kmh: float = 80.0, *, mode: st
         raise TypeError(f"car must be a FullCar, got {type(car).__name__}")
     if mode not in ("road-state", "wheelbase", "look-ahead"):
         raise ValueError(f"mode must be 'road-state', 'wheelbase' or 'look-ahead', got {mode!r}")
-    p = _penalties(penalties)
+    p = positive_array("penalties", penalties, (4,), what="(p1, p2, p3, p4)")
     T = _nonnegative("horizon_s", horizon_s)
     if mode != "look-ahead" and T != 0.0:
         raise ValueError("horizon_s is only used with mode='look-ahead'")

@@ -19,7 +19,7 @@ from types import SimpleNamespace
 import numpy as np
 import scipy.optimize
 
-from ..validation import finite_array
+from ..validation import finite_array, positive_array
 from .model import OUTPUT_NAMES, FullCar
 from .random_response import cg_acceleration_rms, rms_response
 from ..design.lqr import LQRDesign, RiccatiError, output_weighted_lqr
@@ -33,10 +33,7 @@ PENALIZED_OUTPUTS = ("ad", "zsav", "ztav")
 
 
 def _penalties(penalties) -> np.ndarray:
-    p = finite_array("penalties", penalties, (4,))
-    if np.any(p <= 0):
-        raise ValueError(f"penalties (p1, p2, p3, p4) must all be > 0, got {p.tolist()}")
-    return p
+    return positive_array("penalties", penalties, (4,), what="(p1, p2, p3, p4)")
 
 
 def _require_full_car(car) -> None:

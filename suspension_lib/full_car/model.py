@@ -108,11 +108,19 @@ def modal_shapes(params: FullCarParams) -> np.ndarray:
     ])
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class FullCar:
     """State-space model of the full car in the thesis' modal coordinates.
 
-    Build it with :meth:`thesis` or :meth:`physical`.
+    Build it with ``FullCar(params, variant)``, or with :meth:`thesis` / :meth:`physical`.
+
+    Parameters
+    ----------
+    params : FullCarParams, optional
+        The car (default: the thesis' car, appendix A).
+    variant : {"thesis", "physical"}
+        ``"thesis"`` (default): the equations on which the thesis' printed numbers rest;
+        ``"physical"``: the Newtonian ones (see the module docstring).
 
     Attributes
     ----------
@@ -146,15 +154,36 @@ class FullCar:
     state_names = STATE_NAMES
     disturbance_names = ("zr1", "zr2", "zr3", "zr4")
 
+    _ARRAYS = ("A", "B", "L", "C", "D", "F", "TF", "M", "K", "Dm", "Bu", "Lr")
+
+    def __init__(self, params: FullCarParams | None = None, variant: str = "thesis", **arrays):
+        # With no arrays the model is built from ``params``; all twelve arrays (as dataclasses.replace passes
+        # them) give a car with modified matrices.
+        if arrays:
+            missing = [name for name in self._ARRAYS if name not in arrays]
+            unknown = sorted(set(arrays) - set(self._ARRAYS))
+            if unknown:
+                raise TypeError(f"FullCar() got unexpected arguments {unknown}: give params and variant")
+            if missing:
+                raise TypeError(f"FullCar(): give params and variant only, or all of {self._ARRAYS} "
+                                f"(missing {missing})")
+        else:
+            built = _build(FullCarParams() if params is None else params, variant)
+            params, variant, arrays = built.params, built.variant, {n: getattr(built, n) for n in self._ARRAYS}
+        object.__setattr__(self, "params", params)
+        object.__setattr__(self, "variant", variant)
+        for name in self._ARRAYS:
+            object.__setattr__(self, name, arrays[name])
+
     @classmethod
     def thesis(cls, params: FullCarParams | None = None) -> "FullCar":
         """The variant on which the thesis' printed numbers rest (see the module docstring)."""
-        return _build(FullCarParams() if params is None else params, "thesis")
+        return cls(params, "thesis")
 
     @classmethod
     def physical(cls, params: FullCarParams | None = None) -> "FullCar":
         """The physically consistent (Newtonian) variant."""
-        return _build(FullCarParams() if params is None else params, "physical")
+        return cls(params, "physical")
 
     def closed_loop(self, gain=None, *, include_control: bool = False) -> LinearSystem:
         """The system from the road displacements ``zr1..zr4`` to the 11 outputs under ``u = -G x``.
@@ -255,12 +284,27 @@ def _closed_loop(car: "FullCar", gain, *, include_control: bool = False) -> Line
     return state_feedback(car, _gain(gain), include_control=include_control)
 
 
-def _loop_matrices(car: "FullCar", G: np.ndarray):
-    """``(A - B G, C - D G)`` for a validated (4, 14) gain: the arithmetic of every full-car loop."""
+def loop_matrices(car: "FullCar", gain) -> tuple[np.ndarray, np.ndarray]:
+    """``(A - B G, C - D G)``: the closed-loop matrices of ``u = -G x``, the arithmetic of every full-car loop.
+
+    Parameters
+    ----------
+    car : FullCar
+    gain : array_like, shape (4, 14)
+        Real, finite state feedback (N per unit state).
+
+    Returns
+    -------
+    (numpy.ndarray (14, 14), numpy.ndarray (11, 14))
+    """
+    G = finite_array("gain", gain, (4, 14))
     return car.A - car.B @ G, car.C - car.D @ G
 
 
-def _build(p: FullCarParams, variant: str) -> FullCar:
+_loop_matrices = loop_matrices  # former private name
+
+
+def _build(p: FullCarParams, variant: str) -> "FullCar":
     if not isinstance(p, FullCarParams):
         raise InputTypeError(f"params must be a FullCarParams, got {type(p).__name__}"
                              + (" (a quarter car's parameters: use QuarterCar for those)"
@@ -344,7 +388,7 @@ def _build(p: FullCarParams, variant: str) -> FullCar:
     arrays = dict(A=A, B=B, L=L, C=C, D=D, F=F, TF=TF, M=M, K=K, Dm=Dm, Bu=Bu, Lr=Lr)
     for arr in arrays.values():
         arr.setflags(write=False)
-    return FullCar(params=p, variant=variant, **arrays)
+    return FullCar(p, variant, **arrays)
 
 
 def newton_model(params: FullCarParams | None = None):

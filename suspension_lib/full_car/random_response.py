@@ -25,7 +25,7 @@ from scipy.linalg.lapack import dgees, dtrsyl
 from ..validation import InputTypeError, finite_array, positive_finite
 from ..lti.system import UnstableSystemError
 from ..lti.covariance import solve_lyapunov
-from .model import OUTPUT_NAMES, FullCar, _loop_matrices, modal_shapes
+from .model import OUTPUT_NAMES, FullCar, loop_matrices, modal_shapes
 from ..road import RillRoad
 
 HP = 745.7  # W per horsepower, for display
@@ -44,8 +44,20 @@ class AugmentedRoadSystem:
     delay: float          # d (s)
 
 
-def _default_road(car: FullCar, road: RillRoad | None) -> RillRoad:
-    """``road``, or the variant's own road convention: halved out-of-phase amplitude for the thesis variant."""
+def variant_road(car: FullCar, road: RillRoad | None = None) -> RillRoad:
+    """``road``, or the variant's own road convention: halved out-of-phase amplitude for the thesis variant.
+
+    Parameters
+    ----------
+    car : FullCar
+    road : RillRoad or None
+        A road to use as given; None takes :meth:`RillRoad.thesis` for the thesis variant and ``RillRoad()``
+        (the printed amplitudes) for the physical one.
+
+    Returns
+    -------
+    RillRoad
+    """
     if road is not None:
         if not isinstance(road, RillRoad):
             raise InputTypeError(f"road must be a RillRoad (or None for the variant's own road), got "
@@ -67,12 +79,12 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
     if not isinstance(car, FullCar):
         raise InputTypeError(f"car must be a FullCar, got {type(car).__name__}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
-    road = _default_road(car, road)
+    road = variant_road(car, road)
     G = np.zeros((4, 14)) if gain is None else finite_array("gain", gain, (4, 14))
     p = car.params
     part = _road_part(road, speed, p.front_track, p.rear_track, p.wheelbase)
     if closed_loop is None:
-        Acl, Ccl = _loop_matrices(car, G)
+        Acl, Ccl = loop_matrices(car, G)
     else:
         Acl = finite_array("closed_loop", closed_loop, (14, 14))
         Ccl = np.array(car.C, dtype=float)
@@ -174,7 +186,7 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
         For a speed <= 0, a gain of the wrong shape or non-finite values.
     """
     system = augmented_system(car, gain, speed_kmh, road, closed_loop=closed_loop)
-    part = _road_part(_default_road(car, road), speed_kmh / 3.6, car.params.front_track, car.params.rear_track,
+    part = _road_part(variant_road(car, road), speed_kmh / 3.6, car.params.front_track, car.params.rear_track,
                       car.params.wheelbase)  # cached: built by augmented_system just before
     return summarise(system, _structured_covariance(system, part))
 
@@ -384,7 +396,7 @@ def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: 
     matrix (the closed loop's row over the vehicle states, ``L XF`` over the road states).
     """
     system = augmented_system(car, gain, speed_kmh, road)
-    part = _road_part(_default_road(car, road), speed_kmh / 3.6, car.params.front_track, car.params.rear_track,
+    part = _road_part(variant_road(car, road), speed_kmh / 3.6, car.params.front_track, car.params.rear_track,
                       car.params.wheelbase)
     P = _structured_covariance(system, part)
     row = system.A0[7]
@@ -392,3 +404,4 @@ def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: 
 
 
 _summarise = summarise  # former private name
+_default_road = variant_road  # former private name

@@ -40,7 +40,7 @@ from ..road import RillRoad
 from ..lti.system import UnstableSystemError
 from ..validation import finite_array, positive_finite, require_boolean, require_stable
 from .model import OUTPUT_NAMES, FullCar, modal_shapes
-from .random_response import HP, AugmentedRoadSystem, _default_road, delayed_covariance
+from .random_response import HP, AugmentedRoadSystem, delayed_covariance, variant_road
 
 __all__ = ["DEVICES", "actuator_signs", "corner_velocity_rows", "FullCarController", "controller_from_gain",
            "LinearLoop", "linear_loop", "loop_rms", "sinusoid_response", "SampledRoad", "rill_road",
@@ -260,7 +260,7 @@ def loop_rms(car: FullCar, controller=None, speed_kmh: float = 80.0, road: RillR
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
     if road is not None and not isinstance(road, RillRoad):
         raise TypeError(f"road must be a RillRoad, got {type(road).__name__}")
-    road = _default_road(car, road)
+    road = variant_road(car, road)
     loop = linear_loop(car, controller)
     worst = float(np.max(np.linalg.eigvals(loop.A).real))
     if worst >= 0:
@@ -426,7 +426,7 @@ def rill_road(car: FullCar, speed_kmh: float, duration_s: float, dt: float, seed
         raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
     n = _steps(duration_s, dt)
-    road = _default_road(car, road)
+    road = variant_road(car, road)
     p = car.params
     Ar, Gr = road.filter_matrices(speed, p.front_track)
     q0 = road.intensity(speed)
