@@ -325,3 +325,43 @@ def test_constructor_refuses_partial_matrices_by_name():
         FullCar(G=1)
     with pytest.raises(ValueError, match="variant"):
         FullCar(variant="newton")
+
+
+def test_rms_fast_path_equals_the_schur_and_general_routes():
+    """The eigenbasis route of rms_response (issue 8: the speed) gives what the block Schur route and the
+    general 18-state route give, power included, for passive and LQR loops at three speeds."""
+    import numpy as np
+    from suspension_lib.full_car import FullCar
+    from suspension_lib.full_car import random_response as rr
+    from suspension_lib.full_car.lqr_studies import penalized_lqr
+
+    for car in (FullCar.thesis(), FullCar.physical()):
+        for gain in (None, penalized_lqr(car, [140.0, 400.0, 4e4, 1e-3]).gain,
+                     penalized_lqr(car, [1e-3, 1e6, 1e8, 1e-3]).gain):
+            for speed in (20.0, 80.0, 140.0):
+                system, part = rr._augmented(car, gain, speed, None, None)
+                fast = rr._eigen_rms(system, part)
+                assert fast is not None
+                schur = rr.summarise(system, rr._structured_covariance(system, part))
+                general = rr.summarise(system, rr.delayed_covariance(system))
+                for key in schur:
+                    assert np.isclose(fast[key], schur[key], rtol=1e-8, atol=1e-15), (key, speed)
+                    assert np.isclose(fast[key], general[key], rtol=1e-8, atol=1e-15), (key, speed)
+
+
+def test_rms_fast_path_steps_aside_for_a_defective_loop():
+    """A loop matrix with a Jordan block has no eigenvector basis: the fast path declines (None) and
+    rms_response still returns the covariance route's answer."""
+    import numpy as np
+    from suspension_lib.full_car import FullCar
+    from suspension_lib.full_car import random_response as rr
+    from suspension_lib import rms_response
+
+    car = FullCar.thesis()
+    defective = -5.0 * np.eye(14) + np.diag(np.ones(13), 1)   # one 14 x 14 Jordan block at -5 rad/s
+    system, part = rr._augmented(car, None, 80.0, None, defective)
+    assert rr._eigen_rms(system, part) is None
+    expected = rr.summarise(system, rr.delayed_covariance(system))
+    got = rms_response(car, closed_loop=defective)
+    for key in expected:
+        assert np.isclose(got[key], expected[key], rtol=1e-6, atol=1e-15), key

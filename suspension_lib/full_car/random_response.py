@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-from scipy.linalg.lapack import dgees, dtrsyl
+from scipy.linalg.lapack import dgees, dgeev, dgeev_lwork, dtrsyl
 
 from ..validation import InputTypeError, finite_array, positive_finite
 from ..lti.system import UnstableSystemError
@@ -42,6 +42,7 @@ class AugmentedRoadSystem:
     V0: np.ndarray        # (4, 18) suspension stroke velocities zs'
     intensity: float      # q0
     delay: float          # d (s)
+    R0: np.ndarray | None = None  # (19, 18) [C0; U0; V0] stacked (C0, U0, V0 are views of it when built here)
 
 
 def variant_road(car: FullCar, road: RillRoad | None = None) -> RillRoad:
@@ -65,7 +66,13 @@ def variant_road(car: FullCar, road: RillRoad | None = None) -> RillRoad:
                                  + (" (an ISO 8608 class letter: use RillRoad().matching_iso_class('C'))"
                                     if isinstance(road, str) else ""))
         return road
-    return RillRoad.thesis() if car.variant == "thesis" else RillRoad()
+    return _variant_default_road(car.variant)
+
+
+@functools.lru_cache(maxsize=4)
+def _variant_default_road(variant: str) -> RillRoad:
+    # RillRoad is frozen: one instance per variant serves every call (and keys the road-part cache)
+    return RillRoad.thesis() if variant == "thesis" else RillRoad()
 
 
 def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
@@ -76,6 +83,11 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
     driver's acceleration is read from its rows (the thesis' evaluation of a *designed* matrix, sec. 4.1);
     ``gain`` then only serves the power.
     """
+    return _augmented(car, gain, speed_kmh, road, closed_loop)[0]
+
+
+def _augmented(car, gain, speed_kmh, road, closed_loop):
+    """:func:`augmented_system` and the road part it was built from (cached per road, speed and geometry)."""
     if not isinstance(car, FullCar):
         raise InputTypeError(f"car must be a FullCar, got {type(car).__name__}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
@@ -83,27 +95,45 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
     G = np.zeros((4, 14)) if gain is None else finite_array("gain", gain, (4, 14))
     p = car.params
     part = _road_part(road, speed, p.front_track, p.rear_track, p.wheelbase)
+    A0, L0, R0 = _templates(car, part)
+    C0, U0, V0 = R0[:11], R0[11:15], R0[15:]
     if closed_loop is None:
-        Acl, Ccl = loop_matrices(car, G)
+        A0[:14, :14], C0[:, :14] = loop_matrices(car, G)
     else:
         Acl = finite_array("closed_loop", closed_loop, (14, 14))
         Ccl = np.array(car.C, dtype=float)
         driver = np.array([1.0, -p.driver_x, p.driver_y])
         Ccl[0] = driver @ Acl[7:10]
-    A0 = np.zeros((18, 18))
-    A0[:14, :14] = Acl
-    A0[:14, 14:] = car.L @ part.XF
-    A0[14:, 14:] = part.Ar
-    L0 = np.zeros((18, 4))
-    L0[14:] = part.Gr
-    C0 = np.empty((11, 18))
-    C0[:, :14] = Ccl
-    C0[:, 14:] = car.F @ part.XF
-    U0 = np.zeros((4, 18))
+        A0[:14, :14] = Acl
+        C0[:, :14] = Ccl
     U0[:, :14] = -G
-    V0 = np.zeros((4, 18))
-    V0[:, 10:14] = modal_shapes(p).T
-    return AugmentedRoadSystem(A0, L0, C0, U0, V0, part.intensity, part.delay)
+    return AugmentedRoadSystem(A0, L0, C0, U0, V0, part.intensity, part.delay, R0), part
+
+
+_TEMPLATES: dict = {}
+
+
+def _templates(car: FullCar, part: "_RoadPart"):
+    """Fresh copies of the augmented matrices ``A0`` and ``R0 = [C0; U0; V0]`` with every block that does not
+    depend on the loop filled in (road filter, road-to-vehicle coupling, stroke velocities), and the noise
+    input ``L0`` (read-only); kept for the last few cars and roads."""
+    key = (id(car), id(part))
+    entry = _TEMPLATES.get(key)
+    if entry is None or entry[0] is not car or entry[1] is not part:
+        A0 = np.zeros((18, 18))
+        A0[:14, 14:] = car.L @ part.XF
+        A0[14:, 14:] = part.Ar
+        L0 = np.zeros((18, 4))
+        L0[14:] = part.Gr
+        L0.setflags(write=False)
+        R0 = np.zeros((19, 18))
+        R0[:11, 14:] = car.F @ part.XF
+        R0[15:, 10:14] = modal_shapes(car.params).T
+        if len(_TEMPLATES) >= 32:
+            _TEMPLATES.pop(next(iter(_TEMPLATES)))
+        entry = _TEMPLATES[key] = (car, part, A0, L0, R0)
+    _, _, A0, L0, R0 = entry
+    return A0.copy(), L0, R0.copy()
 
 
 def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, correlated: bool = True) -> np.ndarray:
@@ -185,10 +215,9 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
     ValueError
         For a speed <= 0, a gain of the wrong shape or non-finite values.
     """
-    system = augmented_system(car, gain, speed_kmh, road, closed_loop=closed_loop)
-    part = _road_part(variant_road(car, road), speed_kmh / 3.6, car.params.front_track, car.params.rear_track,
-                      car.params.wheelbase)  # cached: built by augmented_system just before
-    return summarise(system, _structured_covariance(system, part))
+    system, part = _augmented(car, gain, speed_kmh, road, closed_loop)
+    result = _eigen_rms(system, part)
+    return result if result is not None else summarise(system, _structured_covariance(system, part))
 
 
 @dataclass(frozen=True)
@@ -205,6 +234,9 @@ class _RoadPart:
     Zr: np.ndarray
     intensity: float
     delay: float
+    Q22: np.ndarray | None = None      # the road block of the noise term, q (Gr Gr' + Phi22 Xr + Xr' Phi22')
+    GGt: np.ndarray | None = None      # q Gr Gr' (the direct part of that block)
+    qXr: np.ndarray | None = None      # q Xr
 
 
 @functools.lru_cache(maxsize=128)
@@ -219,7 +251,8 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     Q22 = q * (Gr @ Gr.T + cross + cross.T)
     P22 = scipy.linalg.solve_continuous_lyapunov(Ar, -Q22)
     Tr, Zr = scipy.linalg.schur(Ar.T, output="real")
-    parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d)
+    parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d, Q22,
+                      q * (Gr @ Gr.T), q * Xr)
     for value in vars(parts).values():
         if isinstance(value, np.ndarray):
             value.setflags(write=False)
@@ -249,6 +282,101 @@ def _trsyl(T1, T2, C, tranb, isgn):
     if info < 0 or scale == 0:
         raise np.linalg.LinAlgError(f"dtrsyl failed (info {info})")
     return X / scale
+
+
+def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
+    """:func:`summarise` of the covariance of eq. 3.29, computed in the eigenbasis of ``A0`` (the fast path of
+    :func:`rms_response`), or None where that basis is ill conditioned.
+
+    With ``A0 = V diag(l) V^-1`` the delay exponential is ``Phi = V diag(e^{l d}) V^-1`` and the covariance is
+    ``P = V X V^H`` with ``X_ij = -(V^-1 Q V^-H)_ij / (l_i + conj(l_j))``. The rms of a row ``r`` of the outputs
+    is then ``sqrt((r V) X (r V)^H)``, so ``P`` itself is never formed: one eigendecomposition replaces the
+    matrix exponential and the Lyapunov solve. ``V^-1`` comes from the inverse of LAPACK's real eigenvector
+    matrix (a complex pair's columns hold its real and imaginary parts). The result is trusted when that
+    matrix is well conditioned (``cond_1 < 1e6``: the rounding errors of the change of basis then stay below
+    about ``1e6 eps``, some 1e-10 relative); otherwise None, and :func:`rms_response` takes the Schur-based
+    route (:func:`_structured_covariance`).
+    """
+    A0 = system.A0
+    n_all = A0.shape[0]
+    if n_all not in _GEEV_LWORK:
+        _GEEV_LWORK[n_all] = max(int(dgeev_lwork(n_all, compute_vl=0, compute_vr=1)[0]), 4 * n_all)
+    wr, wi, _, vr, info = dgeev(A0, compute_vl=0, compute_vr=1, lwork=_GEEV_LWORK[n_all])
+    if info != 0:
+        return None
+    if not wr.max() < 0:
+        raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
+                                  f"{wr.max():+.4g} rad/s): no steady rms exists")
+    try:
+        vr_inv = np.linalg.inv(vr)
+    except np.linalg.LinAlgError:
+        return None
+    # LAPACK normalises each eigenvector to unit length, so ||Vr||_F = sqrt(n) and
+    # cond_2(Vr) <= ||Vr||_F ||Vr^-1||_F <= n^1.5 max|Vr^-1|
+    if not n_all**1.5 * np.abs(vr_inv).max() < 1e6:
+        return None
+    lam = wr + 1j * wi
+    T, T_inv = _pair_transforms(wi)
+    V = vr @ T          # complex eigenvectors: a pair's columns hold its real and imaginary parts in Vr
+    Vi = T_inv @ vr_inv
+    n = n_all - 4
+    # noise term q (L0 L0' + Phi X + X' Phi'), X = [[0, 0], [0, Xr]]: only Phi's road columns enter
+    Q = np.zeros_like(A0)
+    Q[:, n:] = ((V * np.exp(lam * system.delay)) @ Vi[:, n:]).real @ road.qXr
+    Q += Q.T
+    Q[n:, n:] += road.GGt
+    X = (Vi @ Q @ Vi.conj().T) / -(lam[:, None] + lam.conj())
+    rows = system.R0 @ V                                    # (19, 18): outputs, forces, stroke velocities
+    M = (rows @ X) @ rows.conj().T
+    k, m = system.C0.shape[0], system.U0.shape[0]
+    diagonal = M.diagonal().real
+    return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], M[k:k + m, k + m:].diagonal().real)
+
+
+_GEEV_LWORK: dict = {}
+_PAIR_TRANSFORMS: dict = {}
+
+
+def _pair_transforms(wi: np.ndarray):
+    """``(T, T^-1)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
+    (``wi[j] > 0``, ``wi[j + 1] = -wi[j]``) as its real and imaginary parts, so ``T = [[1, 1], [i, -i]]`` on the
+    pair's two columns and ``T^-1 = [[1, -i], [1, i]] / 2`` (cached per pattern of pairs)."""
+    key = (wi > 0).tobytes()
+    cached = _PAIR_TRANSFORMS.get(key)
+    if cached is None:
+        n = wi.size
+        T = np.eye(n, dtype=complex)
+        T_inv = np.eye(n, dtype=complex)
+        for j in np.flatnonzero(wi > 0):
+            T[j:j + 2, j:j + 2] = [[1.0, 1.0], [1j, -1j]]
+            T_inv[j:j + 2, j:j + 2] = [[0.5, -0.5j], [0.5, 0.5j]]
+        if len(_PAIR_TRANSFORMS) >= 64:
+            _PAIR_TRANSFORMS.clear()
+        cached = _PAIR_TRANSFORMS[key] = (T, T_inv)
+    return cached
+
+
+def _assemble(A0, P11, P12, Q12, road):
+    """The 18 x 18 covariance from its blocks, or None when the residual of eq. 3.29 is not small."""
+    n = A0.shape[0] - 4
+    P = np.empty_like(A0)
+    P[:n, :n] = P11
+    P[:n, :n] += P11.T
+    P[:n, :n] *= 0.5
+    P[:n, n:] = P12
+    P[n:, :n] = P12.T
+    P[n:, n:] = road.P22
+    R = A0 @ P
+    R += R.T
+    R[:n, n:] += Q12
+    R[n:, :n] += Q12.T
+    R[n:, n:] += road.Q22
+    scale = 2 * _fro(A0) * _fro(P) + _fro(Q12) * 1.5 + _fro(road.Q22)
+    return P if _fro(R) <= 1e-8 * scale else None
+
+
+def _fro(M: np.ndarray) -> float:
+    return float(np.sqrt(np.vdot(M, M).real)) if M.flags.c_contiguous or M.flags.f_contiguous else float(np.linalg.norm(M))
 
 
 def _structured_covariance(system: AugmentedRoadSystem, road: _RoadPart) -> np.ndarray:
@@ -288,22 +416,8 @@ def _structured_covariance(system: AugmentedRoadSystem, road: _RoadPart) -> np.n
         P11 = Z @ Y @ Zt
     except np.linalg.LinAlgError:
         return delayed_covariance(system)
-    P = np.empty_like(A0)
-    P[:n, :n] = 0.5 * (P11 + P11.T)
-    P[:n, n:] = P12
-    P[n:, :n] = P12.T
-    P[n:, n:] = road.P22
-    # residual of the whole equation A0 P + P A0' + Q = 0 (Q from the blocks above)
-    Q = np.zeros_like(A0)
-    Q[:n, n:] = Q12
-    Q[n:, :n] = Q12.T
-    cross = road.Phi22 @ road.Xr
-    Q[n:, n:] = road.intensity * (road.Gr @ road.Gr.T + cross + cross.T)
-    AP = A0 @ P
-    residual = np.linalg.norm(AP + AP.T + Q)
-    if not residual <= 1e-8 * (2 * np.linalg.norm(A0) * np.linalg.norm(P) + np.linalg.norm(Q)):
-        return delayed_covariance(system)
-    return P
+    P = _assemble(A0, P11, P12, Q12, road)  # None: the residual of the whole equation is not small
+    return P if P is not None else delayed_covariance(system)
 
 
 def summarise(system: AugmentedRoadSystem, P: np.ndarray) -> dict:
@@ -322,12 +436,15 @@ def summarise(system: AugmentedRoadSystem, P: np.ndarray) -> dict:
         As :func:`rms_response`: the 11 outputs (m/s^2, m), ``power_W``, ``power_hp`` and ``mean_power_W``
         (``E[u v]`` summed over the corners; > 0: the actuators deliver power on average).
     """
-    variances = ((system.C0 @ P) * system.C0).sum(axis=1)
-    out = dict(zip(OUTPUT_NAMES, np.sqrt(np.maximum(variances, 0.0)).tolist()))
     UP = system.U0 @ P
-    su2 = (UP * system.U0).sum(axis=1)
-    sv2 = ((system.V0 @ P) * system.V0).sum(axis=1)
-    cov = (UP * system.V0).sum(axis=1)
+    return _summary(((system.C0 @ P) * system.C0).sum(axis=1), (UP * system.U0).sum(axis=1),
+                    ((system.V0 @ P) * system.V0).sum(axis=1), (UP * system.V0).sum(axis=1))
+
+
+def _summary(output_variances, su2, sv2, cov) -> dict:
+    """The dict of :func:`rms_response` from the output variances and, per corner, the variances of force
+    ``su2`` and stroke velocity ``sv2`` and their covariance ``cov``."""
+    out = dict(zip(OUTPUT_NAMES, np.sqrt(np.maximum(output_variances, 0.0)).tolist()))
     rms_power = np.sqrt(np.maximum(su2 * sv2 + 2 * cov**2, 0.0))  # s_u s_v sqrt(1 + 2 rho^2)
     out["power_W"] = float(rms_power.sum())
     out["power_hp"] = out["power_W"] / HP
@@ -395,9 +512,7 @@ def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: 
     Parameters are those of :func:`rms_response`. ``h''`` is the row of ``h'`` in the augmented system's
     matrix (the closed loop's row over the vehicle states, ``L XF`` over the road states).
     """
-    system = augmented_system(car, gain, speed_kmh, road)
-    part = _road_part(variant_road(car, road), speed_kmh / 3.6, car.params.front_track, car.params.rear_track,
-                      car.params.wheelbase)
+    system, part = _augmented(car, gain, speed_kmh, road, None)
     P = _structured_covariance(system, part)
     row = system.A0[7]
     return float(np.sqrt(max(row @ P @ row, 0.0)))
