@@ -241,3 +241,46 @@ def test_one_iso_table_used_by_the_simulation():
         assert road.ISO8608_CLASSES[letter] == pytest.approx(16e-6 * 4 ** k, rel=1e-12)
         q = road.iso8608_road_velocity_intensity(letter, 20.0)
         assert q == pytest.approx(2 * np.pi ** 2 * 0.01 * 16e-6 * 4 ** k * 20.0, rel=1e-12)
+
+
+def _step_by_step(car, road, dt, device, gain=None, design=None):
+    """Plain reference of simulate: the zero-order-hold recursion one numpy step at a time."""
+    from suspension_lib.quarter_car.simulate import _zoh
+
+    Ad, Bd = _zoh(car.A, np.hstack([car.B, car.L]), dt)
+    g = None if gain is None else -np.asarray(gain, float).reshape(4)
+    if design is not None:
+        Ae, Be = _zoh(car.A - design.filter_gain @ design.measurement, np.hstack([car.B, design.filter_gain]), dt)
+        g, xhat = -design.gain[0], np.zeros(4)
+    x, states, force, command = np.zeros(4), [], [], []
+    for w in road:
+        states.append(x)
+        dv = x[1] - x[3]
+        c = 0.0 if g is None else g @ (x if design is None else xhat)
+        f = c if device == "active" or (device == "semi_active" and c * dv < 0) else 0.0
+        command.append(c)
+        force.append(f)
+        if design is not None:
+            xhat = Ae @ xhat + Be[:, 0] * f + Be[:, 1] * (design.measurement[0] @ x)
+        x = Ad @ x + Bd[:, 0] * f + Bd[:, 1] * w
+    states, force = np.array(states), np.array(force)
+    y = states @ car.C.T + np.outer(force, car.D[:, 0])
+    return {"as": y[:, 0], "sd": y[:, 1], "td": y[:, 2], "force": force, "command": np.array(command),
+            "power": force * (states[:, 1] - states[:, 3])}
+
+
+@pytest.mark.parametrize("device", ["active", "semi_active", "passive"])
+@pytest.mark.parametrize("controller", ["gain", "lqg"])
+def test_simulation_equals_a_plain_step_by_step_loop(device, controller):
+    # the linear devices run as a blocked recursion and the switching one in Python floats: both exact to rounding
+    dt = 1e-3
+    road = sim.white_road_velocity(1e-3, 1.001, dt, 3)  # 1001 steps: not a whole number of blocks
+    if controller == "gain":
+        kw = {"gain": output_weighted_lqr(CAR, 1e-5).gain[0]}
+    else:
+        kw = {"design": lqg(CAR, "sd", 1e-4, 1e-6)}
+    expected = _step_by_step(CAR, road, dt, device, **kw)
+    run = sim.simulate(CAR, road, dt, device=device, **({"lqg": kw["design"]} if controller == "lqg" else kw))
+    for name, ref in expected.items():
+        scale = max(np.max(np.abs(ref)), 1e-300)
+        assert np.max(np.abs(run.outputs[name] - ref)) <= 1e-10 * scale, name

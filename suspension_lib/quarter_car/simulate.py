@@ -12,6 +12,10 @@ The linear part is discretised exactly for inputs held over each step (zero-orde
 device decides from the state at the start of the step. Controllers: a full-state gain ``G``
 (``u_cmd = -G x``) or an LQG design, whose estimator is fed the *applied* force ``f`` (the device's force
 is known), so that the estimate stays right when the device clips.
+
+A linear device (``"active"``, ``"passive"``) with a stable loop is computed as one blocked linear recursion
+without a per-step loop, a switching one step by step in plain Python floats; both give the step-by-step
+recursion's values to rounding.
 """
 
 from __future__ import annotations
@@ -102,6 +106,165 @@ def _zoh(A, B, dt):
     M[:n, :n], M[:n, n:] = A, B
     E = scipy.linalg.expm(M * dt)
     return E[:n, :n], E[:n, n:]
+
+
+#: Steps per block of the blocked linear recursion (:func:`_linear_run`).
+_BLOCK = 64
+#: Steps between two divergence checks (the state is compared with ``_DIVERGED``).
+_CHECK_EVERY = 256
+
+
+def _linear_loop(Ad, Bd, g, estimator, active):
+    """The closed loop of a non-switching device as one discrete recursion ``z+ = F z + e w``.
+
+    ``z`` is the plant state ``x`` (4), or ``[x, xhat]`` (8) with an estimator. Returns ``(F, e, a, gc)``
+    with the applied force ``f = a z`` (``a`` is None for no force) and the command ``c = gc z`` (None for no
+    command), or None when ``F`` is not stable (that run goes through the step-by-step loop, which stops
+    on divergence).
+    """
+    b, bw = Bd[:, 0], Bd[:, 1]
+    if estimator is None:
+        n = 4
+        gc = None if g is None else g.copy()
+    else:
+        n = 8
+        gc = np.concatenate([np.zeros(4), g])
+    a = gc if active else None
+    F = np.zeros((n, n))
+    F[:4, :4] = Ad
+    if estimator is not None:
+        Ae, be_force, be_meas, cm = estimator
+        F[4:, :4] = np.outer(be_meas, cm)
+        F[4:, 4:] = Ae
+    if a is not None:
+        F[:4] += np.outer(b, a)
+        if estimator is not None:
+            F[4:] += np.outer(be_force, a)
+    if not np.all(np.isfinite(F)) or not np.max(np.abs(np.linalg.eigvals(F))) < 1.0:
+        return None
+    e = np.zeros(n)
+    e[:4] = bw
+    return F, e, a, gc
+
+
+def _linear_run(F, e, a, gc, w):
+    """States ``z_0 = 0, z_{k+1} = F z_k + e w_k`` (k < N) without a per-step Python loop.
+
+    Exact to rounding, not an approximation: with blocks of ``m = _BLOCK`` steps, the state ``i`` steps into
+    block ``j`` is ``z_{jm+i} = F^i z_{jm} + sum_{l<i} F^(i-1-l) e w_{jm+l}``, the same sum the step-by-step
+    recursion accumulates (only the rounding order differs, ~1e-15 relative for a stable ``F``). The block
+    starts ``z_{jm}`` follow the short recursion ``z_{(j+1)m} = F^m z_{jm} + Gamma w_block`` (N/m steps);
+    every other state is then two matrix products over all blocks at once. ``F`` must be stable (its
+    powers stay bounded). The divergence check reads the same states the loop would check (every
+    ``_CHECK_EVERY`` steps and the last).
+
+    Returns ``(states (N, 4), force (N,), command (N,), x_checked (4,), k_checked)``.
+    """
+    n, m, n_steps = F.shape[0], _BLOCK, w.size
+    n_blocks = n_steps // m + 1  # n_blocks * m >= N + 1 states z_0 .. z_N
+    W = np.zeros(n_blocks * m)
+    W[:n_steps] = w
+    W = W.reshape(n_blocks, m)
+    powers = np.empty((m + 1, n, n))  # F^0 .. F^m
+    powers[0] = np.eye(n)
+    for i in range(1, m + 1):
+        powers[i] = F @ powers[i - 1]
+    markov = powers[:m] @ e  # F^i e, i = 0 .. m-1
+    toeplitz = np.zeros((m, n, m))  # toeplitz[i, :, l] = F^(i-1-l) e for l < i
+    for i in range(1, m):
+        toeplitz[i, :, :i] = markov[i - 1::-1].T
+    gamma = markov[::-1].T  # (n, m): column l = F^(m-1-l) e
+    u = W @ gamma.T
+    starts = np.empty((n_blocks, n))
+    starts[0] = 0.0
+    Fm = powers[m]
+    for j in range(n_blocks - 1):
+        starts[j + 1] = Fm @ starts[j] + u[j]
+    Z = starts @ powers[:m].reshape(m * n, n).T + W @ toeplitz.reshape(m * n, m).T
+    Z = Z.reshape(n_blocks * m, n)[:n_steps + 1]
+    states = np.ascontiguousarray(Z[:n_steps, :4])
+    force = np.zeros(n_steps) if a is None else Z[:n_steps] @ a
+    if gc is None:
+        command = np.zeros(n_steps)
+    elif a is None:
+        command = Z[:n_steps] @ gc
+    else:
+        command = force.copy()
+    checked = np.arange(_CHECK_EVERY, n_steps + 1, _CHECK_EVERY)
+    bad = ~(np.max(np.abs(Z[checked, :4]), axis=1) < _DIVERGED) if checked.size else np.zeros(0, bool)
+    k = int(checked[np.argmax(bad)]) - 1 if bad.any() else n_steps - 1
+    return states, force, command, Z[k + 1, :4].copy(), k
+
+
+def _switching_run(Ad, Bd, g, estimator, device, skyhook_on, skyhook_off, w):
+    """The step-by-step loop (any device, also an unstable linear loop), in plain Python floats.
+
+    Unrolled 4 x 4 arithmetic on local variables: several times faster per step than numpy calls on
+    4-vectors, same operations. Stops after the first check (every ``_CHECK_EVERY`` steps, and the last)
+    that finds the state beyond ``_DIVERGED`` (or NaN). Returns as :func:`_linear_run`.
+    """
+    n_steps = w.size
+    (a00, a01, a02, a03), (a10, a11, a12, a13), (a20, a21, a22, a23), (a30, a31, a32, a33) = Ad.tolist()
+    b0, b1, b2, b3 = Bd[:, 0].tolist()
+    road = np.outer(w, Bd[:, 1]).tolist()  # the road's contribution to each step, computed once
+    mode = 0 if g is None else (1 if estimator is None else 2)
+    g0, g1, g2, g3 = (0.0,) * 4 if g is None else g.tolist()
+    if estimator is not None:
+        Ae, be_force, be_meas, cm = estimator
+        (e00, e01, e02, e03), (e10, e11, e12, e13), (e20, e21, e22, e23), (e30, e31, e32, e33) = Ae.tolist()
+        q0, q1, q2, q3 = be_force.tolist()
+        p0, p1, p2, p3 = be_meas.tolist()
+        c0, c1, c2, c3 = cm.tolist()
+    sky = device == "on_off_skyhook"
+    active = device == "active"
+    semi = device == "semi_active"
+    on, off, big = skyhook_on, skyhook_off, _DIVERGED
+    states = [None] * n_steps
+    force = [0.0] * n_steps
+    command = [0.0] * n_steps
+    x0 = x1 = x2 = x3 = 0.0
+    h0 = h1 = h2 = h3 = 0.0
+    k = 0
+    for start in range(0, n_steps, _CHECK_EVERY):
+        for k in range(start, min(start + _CHECK_EVERY, n_steps)):
+            states[k] = (x0, x1, x2, x3)
+            dv = x1 - x3
+            if sky:
+                c = -(on if x1 * dv > 0 else off) * dv
+                f = c
+            else:
+                if mode == 0:
+                    c = 0.0
+                elif mode == 1:
+                    c = g0 * x0 + g1 * x1 + g2 * x2 + g3 * x3
+                else:
+                    c = g0 * h0 + g1 * h1 + g2 * h2 + g3 * h3
+                f = c if active or (semi and c * dv < 0) else 0.0
+            command[k] = c
+            force[k] = f
+            if mode == 2:
+                y = c0 * x0 + c1 * x1 + c2 * x2 + c3 * x3
+                h0, h1, h2, h3 = (e00 * h0 + e01 * h1 + e02 * h2 + e03 * h3 + q0 * f + p0 * y,
+                                  e10 * h0 + e11 * h1 + e12 * h2 + e13 * h3 + q1 * f + p1 * y,
+                                  e20 * h0 + e21 * h1 + e22 * h2 + e23 * h3 + q2 * f + p2 * y,
+                                  e30 * h0 + e31 * h1 + e32 * h2 + e33 * h3 + q3 * f + p3 * y)
+            r0, r1, r2, r3 = road[k]
+            if f:
+                x0, x1, x2, x3 = (a00 * x0 + a01 * x1 + a02 * x2 + a03 * x3 + b0 * f + r0,
+                                  a10 * x0 + a11 * x1 + a12 * x2 + a13 * x3 + b1 * f + r1,
+                                  a20 * x0 + a21 * x1 + a22 * x2 + a23 * x3 + b2 * f + r2,
+                                  a30 * x0 + a31 * x1 + a32 * x2 + a33 * x3 + b3 * f + r3)
+            else:  # no force (a clipped or passive step): the same sums without the zero terms
+                x0, x1, x2, x3 = (a00 * x0 + a01 * x1 + a02 * x2 + a03 * x3 + r0,
+                                  a10 * x0 + a11 * x1 + a12 * x2 + a13 * x3 + r1,
+                                  a20 * x0 + a21 * x1 + a22 * x2 + a23 * x3 + r2,
+                                  a30 * x0 + a31 * x1 + a32 * x2 + a33 * x3 + r3)
+        if not (abs(x0) < big and abs(x1) < big and abs(x2) < big and abs(x3) < big):
+            break
+    out_states = np.zeros((n_steps, 4))
+    filled = k + 1
+    out_states[:filled] = states[:filled]
+    return out_states, np.array(force), np.array(command), np.array([x0, x1, x2, x3]), k
 
 
 def simulate(car, road_velocity, dt: float, *, gain=None, lqg=None, device: str = "active",
@@ -197,41 +360,24 @@ def simulate(car, road_velocity, dt: float, *, gain=None, lqg=None, device: str 
             require_stable(car.compensated_loop(lqg), "the active LQG loop", allow_unstable=allow_unstable,
                            hint="pass allow_unstable=True to simulate it anyway")
     Ad, Bd = _zoh(A, np.hstack([B, L]), dt)
-    b_force = Bd[:, 0].copy()
-    road_step = np.outer(w, Bd[:, 1])  # the road's contribution to each step, computed once
+    estimator = None
     if lqg is not None:
         Cm, H, G = lqg.measurement, lqg.filter_gain, lqg.gain
         Ae, Be = _zoh(A - H @ Cm, np.hstack([B, H]), dt)  # estimator fed [applied force, measurement]
-        be_force, be_meas, cm = Be[:, 0].copy(), Be[:, 1].copy(), Cm[0].copy()
+        estimator = (Ae, Be[:, 0].copy(), Be[:, 1].copy(), Cm[0].copy())
         g = -G[0]
-        xhat = np.zeros(4)
     n_steps = w.size
-    x = np.zeros(4)
-    states = np.empty((n_steps, 4))
-    force = np.zeros(n_steps)
-    command = np.zeros(n_steps)
     with np.errstate(over="ignore", invalid="ignore"):
-        for k in range(n_steps):
-            states[k] = x
-            dv = x[1] - x[3]
-            if device == "on_off_skyhook":
-                c = -(skyhook_on if x[1] * dv > 0 else skyhook_off) * dv
-                command[k] = force[k] = c
-            else:
-                if g is None:
-                    c = 0.0
-                elif lqg is None:
-                    c = g @ x
-                else:
-                    c = g @ xhat
-                command[k] = c
-                if device == "active" or (device == "semi_active" and c * dv < 0):
-                    force[k] = c
-            if lqg is not None:
-                xhat = Ae @ xhat + be_force * force[k] + be_meas * (cm @ x)
-            x = Ad @ x + b_force * force[k] + road_step[k]
-            if k % 256 == 255 and not np.max(np.abs(x)) < _DIVERGED:
-                break
+        linear = None
+        if device in ("active", "passive"):
+            linear = _linear_loop(Ad, Bd, g, estimator, device == "active")
+        if linear is not None:
+            # No switching: one stable linear recursion, computed in blocks (see _linear_run).
+            states, force, command, x, k = _linear_run(*linear, w)
+            if not np.max(np.abs(x)) < _DIVERGED:
+                linear = None  # overflow: redo step by step, to stop (and report) where the loop stops
+        if linear is None:
+            states, force, command, x, k = _switching_run(Ad, Bd, g, estimator, device, skyhook_on, skyhook_off, w)
     if not np.max(np.abs(x)) < _DIVERGED:
         raise UnstableSystemError(f"the simulation diverged (the state exceeded {_DIVERGED:g} near "
                                   f"t = {k * dt:g} s); the loop is unstable")
