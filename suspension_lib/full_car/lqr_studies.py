@@ -211,40 +211,99 @@ def _fast_gain(car: FullCar, p: np.ndarray, check_stability: bool = True) -> np.
     """The LQR gain of :func:`penalized_lqr` by an ordered Schur form of the Hamiltonian (several times faster
     than the QZ route); its Riccati residual and loop stability are checked, and on any doubt the public route
     is used instead (which raises :class:`RiccatiError` when there is no solution)."""
-    import scipy.linalg
-
-    idx = [OUTPUT_NAMES.index(n) for n in PENALIZED_OUTPUTS]
-    Cp, Dp = car.C[idx], car.D[idx]
-    A, B = car.A, car.B
-    W = np.diag(p[:3])
-    Q, R, S = Cp.T @ W @ Cp, Dp.T @ W @ Dp + p[3] * np.eye(4), Cp.T @ W @ Dp
+    parts = _hamiltonian_parts(car)
+    A, B, n = car.A, car.B, car.A.shape[0]
+    # Q = sum p_i c_i c_i', R = sum p_i d_i d_i' + p4 I, S = sum p_i c_i d_i' (the three penalised outputs)
+    w = p[:3]
+    Q = np.tensordot(w, parts.cc, axes=1)
+    R = np.tensordot(w, parts.dd, axes=1) + p[3] * np.eye(4)
+    S = np.tensordot(w, parts.cd, axes=1)
     try:
         # the gain is invariant to a common scaling of Q, R, S: bring them to comparable norms
-        c = 1.0 / np.sqrt(np.linalg.norm(R) * max(np.linalg.norm(Q), 1e-300))
+        c = 1.0 / np.sqrt(_fro(R) * max(_fro(Q), 1e-300))
         Q, R, S = Q * c, R * c, S * c
         Ri = np.linalg.inv(R)
-        A_ = A - B @ Ri @ S.T
-        H = np.block([[A_, -B @ Ri @ B.T], [-(Q - S @ Ri @ S.T), -A_.T]])
-        # symplectic diagonal balancing diag(s, 1/s) (keeps the Hamiltonian structure)
-        n = A.shape[0]
-        _, (scaling, _) = scipy.linalg.matrix_balance(H, permute=False, separate=True)
-        e = np.log2(scaling)
-        d = 2.0 ** np.round((e[:n] - e[n:]) / 2)
-        Ds = np.concatenate([d, 1.0 / d])
-        _, U, sdim = scipy.linalg.schur(H / Ds[:, None] * Ds[None, :], sort="lhp")
-        if sdim == n:
-            U = Ds[:, None] * U
+        BRi = B @ Ri
+        H = np.empty((2 * n, 2 * n))
+        H[:n, :n] = A - BRi @ S.T
+        H[:n, n:] = -BRi @ B.T
+        H[n:, :n] = S @ Ri @ S.T - Q
+        H[n:, n:] = -H[:n, :n].T
+        for balanced in (False, True):
+            if balanced:
+                # symplectic diagonal balancing diag(s, 1/s) (keeps the Hamiltonian structure)
+                _, (scaling, _) = scipy.linalg.matrix_balance(H, permute=False, separate=True)
+                e = np.log2(scaling)
+                d = 2.0 ** np.round((e[:n] - e[n:]) / 2)
+                Ds = np.concatenate([d, 1.0 / d])
+                U, sdim = _stable_schur(H / Ds[:, None] * Ds[None, :])
+                U = Ds[:, None] * U
+            else:
+                U, sdim = _stable_schur(H)
+            if sdim != n:
+                continue
             K = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
             K = 0.5 * (K + K.T)
-            G = Ri @ (S.T + B.T @ K)
-            residual = K @ A + A.T @ K + Q - (K @ B + S) @ G
-            scale = np.linalg.norm(K @ A) + np.linalg.norm(Q) + np.linalg.norm((K @ B + S) @ G)
-            if np.linalg.norm(residual) <= 1e-8 * scale and (
+            KBS = K @ B + S
+            G = Ri @ KBS.T
+            KA = K @ A
+            residual = KA + KA.T + Q - KBS @ G
+            scale = _fro(KA) + _fro(Q) + _fro(KBS @ G)
+            if _fro(residual) <= 1e-8 * scale and (
                     not check_stability or np.max(np.linalg.eigvals(A - B @ G).real) < 0):
                 return G  # (without the check, rms_response's own stability check refuses an unstable loop)
     except (np.linalg.LinAlgError, ValueError):
         pass
     return penalized_lqr(car, p).gain
+
+
+def _fro(M: np.ndarray) -> float:
+    return float(np.sqrt(np.vdot(M, M)))
+
+
+@dataclass(frozen=True)
+class _HamiltonianParts:
+    cc: np.ndarray   # (3, 14, 14) c_i c_i' of the penalised output rows
+    dd: np.ndarray   # (3, 4, 4)   d_i d_i'
+    cd: np.ndarray   # (3, 14, 4)  c_i d_i'
+
+
+_PARTS: dict = {}
+
+
+def _hamiltonian_parts(car: FullCar) -> _HamiltonianParts:
+    entry = _PARTS.get(id(car))
+    if entry is None or entry[0] is not car:
+        idx = [OUTPUT_NAMES.index(n) for n in PENALIZED_OUTPUTS]
+        Cp, Dp = np.asarray(car.C)[idx], np.asarray(car.D)[idx]
+        parts = _HamiltonianParts(np.einsum("ki,kj->kij", Cp, Cp), np.einsum("ki,kj->kij", Dp, Dp),
+                                  np.einsum("ki,kj->kij", Cp, Dp))
+        if len(_PARTS) >= 16:
+            _PARTS.clear()
+        entry = _PARTS[id(car)] = (car, parts)
+    return entry[1]
+
+
+_GEES_LWORK: dict = {}
+
+
+def _stable_schur(H: np.ndarray):
+    """``(U, sdim)``: the real Schur vectors of ``H`` ordered with the ``sdim`` eigenvalues of negative real
+    part first (LAPACK dgees with its selection callback; scipy's ``schur(sort='lhp')`` adds a workspace query
+    and input checks per call)."""
+    from scipy.linalg.lapack import dgees
+
+    m = H.shape[0]
+    if m not in _GEES_LWORK:
+        _GEES_LWORK[m] = max(int(dgees(_left_half_plane, H, compute_v=1, sort_t=1, lwork=-1)[-2][0]), 3 * m)
+    _, sdim, _, _, U, _, info = dgees(_left_half_plane, H, compute_v=1, sort_t=1, lwork=_GEES_LWORK[m])
+    if info != 0:
+        raise np.linalg.LinAlgError(f"dgees failed (info {info})")
+    return U, sdim
+
+
+def _left_half_plane(re, im):
+    return re < 0.0
 
 
 def _levels(levels_percent) -> np.ndarray:
