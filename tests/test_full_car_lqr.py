@@ -195,3 +195,19 @@ def test_quarter_car_and_bad_passive_refused_by_name():
     passive = {k: v for k, v in rms_response(CAR).items() if k != "cg"}
     with_cg = evaluate(CAR, [140.0, 400.0, 4e4, 1e-3], passive=passive, with_cg=True)
     assert with_cg.percent["cg"] == pytest.approx(evaluate(CAR, [140.0, 400.0, 4e4, 1e-3], with_cg=True).percent["cg"])
+
+
+def test_shared_evaluations_do_not_change_the_answer():
+    """Searches on the same car share their design evaluations (speed), but each answer depends only on
+    the designs it asked for: a search after other searches equals the same search run first."""
+    from suspension_lib.full_car import FullCar
+    from suspension_lib.full_car import lqr_studies as ls
+
+    car = FullCar.thesis()
+    ls._SHARED.clear()
+    first = ls.minimum_power_curve(car, "zsav", [80.0], grid_points=4)[0]
+    ls.minimum_power_curve(car, "ad", [60.0], grid_points=5)   # fills the shared evaluations further
+    again = ls.minimum_power_curve(car, "zsav", [80.0], grid_points=4)[0]
+    assert again.result.power_hp == first.result.power_hp
+    assert again.evaluations == first.evaluations
+    assert again.lowest_reached_percent == first.lowest_reached_percent

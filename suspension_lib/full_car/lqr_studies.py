@@ -386,18 +386,24 @@ def minimum_power_curve(car: FullCar, target: str, levels_percent, *, seeds=(), 
     others = [n for n in PENALIZED_OUTPUTS if n != target]
     passive = _passive(car, speed_kmh)
     keys = PENALIZED_OUTPUTS
-    cache: dict = {}   # rounded z -> (power_hp, {output: percent}) or None (infeasible)
+    # rounded z -> (power_hp, {output: percent}) or None (infeasible). The evaluations are shared with the
+    # other searches on the same car, speed and p4 (one grid serves every output and level); ``cache`` holds
+    # only those this search asked for, so its answer does not depend on what was searched before.
+    shared = _shared_evaluations(car, speed_kmh, p4)
+    cache: dict = {}
 
     def at(z):
         z = np.clip(np.asarray(z, float), lo - 2.0, hi + 2.0)
         key = tuple(np.round(z, 9))
         if key not in cache:
-            p = np.concatenate([10.0 ** z, [p4]])
-            try:
-                r = rms_response(car, _fast_gain(car, p, check_stability=False), speed_kmh)
-                cache[key] = (r["power_hp"], {k: 100.0 * r[k] / passive[k] for k in keys})
-            except (RiccatiError, UnstableSystemError):
-                cache[key] = None
+            if key not in shared:
+                p = np.concatenate([10.0 ** z, [p4]])
+                try:
+                    r = rms_response(car, _fast_gain(car, p, check_stability=False), speed_kmh)
+                    shared[key] = (r["power_hp"], {k: 100.0 * r[k] / passive[k] for k in keys})
+                except (RiccatiError, UnstableSystemError):
+                    shared[key] = None
+            cache[key] = shared[key]
         return cache[key]
 
     def violation(z, level):
@@ -493,6 +499,20 @@ def minimum_power_curve(car: FullCar, target: str, levels_percent, *, seeds=(), 
             result = final[z]
         curve.append(MinimumPowerPoint(target, float(level), result, evaluations, float(lowest)))
     return curve
+
+
+_SHARED: dict = {}
+
+
+def _shared_evaluations(car: FullCar, speed_kmh: float, p4: float) -> dict:
+    """The design evaluations of :func:`minimum_power_curve` for one car, speed and ``p4`` (the last few kept)."""
+    key = (id(car), float(speed_kmh), float(p4))
+    entry = _SHARED.get(key)
+    if entry is None or entry[0] is not car:
+        if len(_SHARED) >= 6:
+            _SHARED.pop(next(iter(_SHARED)))
+        entry = _SHARED[key] = (car, {})
+    return entry[1]
 
 
 def _percent(v, output):
