@@ -17,7 +17,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import sys  # noqa: E402
-import timeit  # noqa: E402
+import time  # noqa: E402
 
 import control  # noqa: E402
 import numpy as np  # noqa: E402
@@ -43,6 +43,20 @@ def straightforward(car, gain, speed_kmh, lyap=scipy.linalg.solve_continuous_lya
     return dict(zip(OUTPUT_NAMES, np.sqrt(np.diag(Y))))
 
 
+def interleaved(ours, reference, number, pairs=60):
+    """Median time per call of ``ours`` and ``reference`` and the median of their per-pair ratios: blocks of
+    ``number`` calls of each, alternated ``pairs`` times (a drift in the machine's speed hits both alike)."""
+    ours_t, ref_t, ratios = [], [], []
+    for k in range(pairs):
+        for fn, out in ((ours, ours_t), (reference, ref_t)) if k % 2 == 0 else ((reference, ref_t), (ours, ours_t)):
+            start = time.perf_counter()
+            for _ in range(number):
+                fn()
+            out.append((time.perf_counter() - start) / number)
+        ratios.append(ref_t[-1] / ours_t[-1])
+    return float(np.median(ours_t)), float(np.median(ref_t)), float(np.median(ratios))
+
+
 def main() -> int:
     car = FullCar.thesis()
     lqr_gain = penalized_lqr(car, [140.0, 400.0, 4e4, 1e-3]).gain
@@ -55,22 +69,21 @@ def main() -> int:
             print(f"MISMATCH ({label}): {error:.2e}")
             return 1
 
-        def best(fn, number):
-            return min(timeit.repeat(fn, number=number, repeat=9)) / number
-
-        t_call = best(lambda: rms_response(car, gain), 200)
-        t_ref = best(lambda: straightforward(car, gain, 80.0), 200)
-        t_ctrl = best(lambda: straightforward(car, gain, 80.0, control.lyap), 200)
-        t_sweep = best(lambda: [rms_response(car, gain, speed_kmh=v) for v in SPEEDS], 10)
-        t_sweep_ref = best(lambda: [straightforward(car, gain, v) for v in SPEEDS], 10)
-        worst_ratio = min(worst_ratio, t_ref / t_call)
-        rows.append((label, t_call, t_ref, t_ctrl, t_sweep, t_sweep_ref, error))
-    print("rms_response, full car (thesis variant), Rill road with delay, 80 km/h (best of 9)")
-    for label, t_call, t_ref, t_ctrl, t_sweep, t_sweep_ref, error in rows:
+        t_call, t_ref, ratio = interleaved(lambda: rms_response(car, gain), lambda: straightforward(car, gain, 80.0), 20)
+        _, t_ctrl, ratio_ctrl = interleaved(lambda: rms_response(car, gain),
+                                            lambda: straightforward(car, gain, 80.0, control.lyap), 20)
+        t_sweep, t_sweep_ref, ratio_sweep = interleaved(lambda: [rms_response(car, gain, speed_kmh=v) for v in SPEEDS],
+                                                        lambda: [straightforward(car, gain, v) for v in SPEEDS], 1)
+        worst_ratio = min(worst_ratio, ratio)
+        rows.append((label, t_call, t_ref, ratio, ratio_ctrl, t_sweep, t_sweep_ref, ratio_sweep, error))
+    print("rms_response, full car (thesis variant), Rill road with delay, 80 km/h")
+    print("(blocks of calls alternated with the straightforward route; times: median per call; ratio: median of "
+          "the per-pair ratios, robust to the machine's speed drifting)")
+    for label, t_call, t_ref, ratio, ratio_ctrl, t_sweep, t_sweep_ref, ratio_sweep, error in rows:
         print(f"  {label:14s} one call: {t_call * 1e3:6.3f} ms   straightforward (expm + scipy Lyapunov) "
-              f"{t_ref * 1e3:6.3f} ms   ratio {t_ref / t_call:5.2f} x   (control.lyap: {t_ctrl / t_call:5.2f} x)")
+              f"{t_ref * 1e3:6.3f} ms   ratio {ratio:5.2f} x   (control.lyap: {ratio_ctrl:5.2f} x)")
         print(f"  {'':14s} {len(SPEEDS)}-speed sweep: {t_sweep * 1e3:7.2f} ms   straightforward "
-              f"{t_sweep_ref * 1e3:7.2f} ms   ratio {t_sweep_ref / t_sweep:5.2f} x   largest difference {error:.1e}")
+              f"{t_sweep_ref * 1e3:7.2f} ms   ratio {ratio_sweep:5.2f} x   largest difference {error:.1e}")
     print(f"  smallest per-call ratio: {worst_ratio:.2f} x (aim: >= 1.5 x)")
     return 0 if worst_ratio >= 1.5 else 2
 

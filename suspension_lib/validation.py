@@ -27,6 +27,7 @@ suspension_lib.validation.InputTypeError: dt must be a real number, got '1e-3' (
 
 from __future__ import annotations
 
+import math
 import numbers
 
 import numpy as np
@@ -80,6 +81,8 @@ def real_number(name: str, value) -> float:
     InputTypeError
         If ``value`` is not a real number.
     """
+    if type(value) is float:  # the common case first (bool is not a float)
+        return value
     if isinstance(value, np.ndarray) and value.ndim == 0:
         value = value[()]
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
@@ -111,7 +114,7 @@ def finite_real(name: str, value) -> float:
         Not finite.
     """
     v = real_number(name, value)
-    if not np.isfinite(v):
+    if not math.isfinite(v):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return v
 
@@ -199,6 +202,13 @@ def finite_array(name: str, value, shape: tuple | None = None, dtype=float) -> n
     ValueError
         Ragged input, wrong shape, NaN or infinite entries.
     """
+    if type(value) is np.ndarray and value.dtype == dtype and value.dtype.kind == "f":
+        array = value.copy()   # the common case of a float array: only the shape and finiteness to check
+        if shape is not None:
+            _check_shape(name, array, shape)
+        if not np.isfinite(array).all():
+            raise ValueError(f"{name} must contain only finite values")
+        return array
     if value is None or _is_string_like(value):
         raise InputTypeError(f"{name} must be numeric, got {_describe(value)}")
     try:
@@ -213,15 +223,19 @@ def finite_array(name: str, value, shape: tuple | None = None, dtype=float) -> n
         raise InputTypeError(f"{name} must be numeric, got {_describe(value)}")
     array = np.array(raw, dtype=dtype)
     if shape is not None:
-        ok = array.ndim == len(shape) and all(
-            want is None or want == got for want, got in zip(shape, array.shape)
-        )
-        if not ok:
-            wanted = "(" + ", ".join("n" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
-            raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
+        _check_shape(name, array, shape)
     if not np.all(np.isfinite(array)):
         raise ValueError(f"{name} must contain only finite values")
     return array
+
+
+def _check_shape(name: str, array: np.ndarray, shape: tuple) -> None:
+    if array.shape == shape:
+        return
+    ok = array.ndim == len(shape) and all(want is None or want == got for want, got in zip(shape, array.shape))
+    if not ok:
+        wanted = "(" + ", ".join("n" if s is None else str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+        raise ValueError(f"{name} must have shape {wanted}, got {array.shape}")
 
 
 def positive_array(name: str, value, shape: tuple | None = None, *, what: str = "") -> np.ndarray:

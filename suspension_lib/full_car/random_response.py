@@ -237,6 +237,8 @@ class _RoadPart:
     Q22: np.ndarray | None = None      # the road block of the noise term, q (Gr Gr' + Phi22 Xr + Xr' Phi22')
     GGt: np.ndarray | None = None      # q Gr Gr' (the direct part of that block)
     qXr: np.ndarray | None = None      # q Xr
+    mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
+    mu_max: float = 0.0                # max(mu)
 
 
 @functools.lru_cache(maxsize=128)
@@ -252,7 +254,10 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     P22 = scipy.linalg.solve_continuous_lyapunov(Ar, -Q22)
     Tr, Zr = scipy.linalg.schur(Ar.T, output="real")
     parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d, Q22,
-                      q * (Gr @ Gr.T), q * Xr)
+                      q * (Gr @ Gr.T), q * Xr, np.diag(Ar).copy(),
+                      float(np.diag(Ar).max()))
+    if np.count_nonzero(Ar - np.diag(np.diag(Ar))):
+        raise ValueError("the road filter Ar must be diagonal (each road state a first-order filter)")
     for value in vars(parts).values():
         if isinstance(value, np.ndarray):
             value.setflags(write=False)
@@ -291,46 +296,68 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     With ``A0 = V diag(l) V^-1`` the delay exponential is ``Phi = V diag(e^{l d}) V^-1`` and the covariance is
     ``P = V X V^H`` with ``X_ij = -(V^-1 Q V^-H)_ij / (l_i + conj(l_j))``. The rms of a row ``r`` of the outputs
     is then ``sqrt((r V) X (r V)^H)``, so ``P`` itself is never formed: one eigendecomposition replaces the
-    matrix exponential and the Lyapunov solve. ``V^-1`` comes from the inverse of LAPACK's real eigenvector
-    matrix (a complex pair's columns hold its real and imaginary parts). The result is trusted when that
-    matrix is well conditioned (``cond_1 < 1e6``: the rounding errors of the change of basis then stay below
-    about ``1e6 eps``, some 1e-10 relative); otherwise None, and :func:`rms_response` takes the Schur-based
-    route (:func:`_structured_covariance`).
+    matrix exponential and the Lyapunov solve. Two structures make it cheap:
+
+    - ``A0 = [[A, E], [0, Ar]]`` is block triangular and the road filter ``Ar = diag(m)`` is diagonal, so
+      ``V = [[V1, Y], [0, I]]`` with ``A = V1 diag(l1) V1^-1`` (a 14 x 14 eigenproblem, LAPACK dgeev) and the
+      road columns ``Y[:, j] = (m_j I - A)^-1 E[:, j]``; ``V^-1 = [[V1^-1, -V1^-1 Y], [0, I]]``.
+    - The noise enters through the road states only: with ``Wn = V^-1[:, road]`` and
+      ``V^-1 Phi = diag(e^{l d}) V^-1``, ``V^-1 Q V^-H = Wn (q Gr Gr') Wn^H + D + D^H``,
+      ``D = diag(e^{l d}) Wn (q Xr) Wn^H``, without forming ``Phi``.
+
+    ``V1^-1`` comes from the inverse of LAPACK's real eigenvector matrix (a complex pair's columns hold its real
+    and imaginary parts). The result is trusted when ``V`` is well conditioned (a bound on its condition number
+    below 1e6: the rounding errors of the change of basis then stay below about ``1e6 eps``, some 1e-10
+    relative); otherwise None, and :func:`rms_response` takes the Schur-based route
+    (:func:`_structured_covariance`).
     """
     A0 = system.A0
-    n_all = A0.shape[0]
-    if n_all not in _GEEV_LWORK:
-        _GEEV_LWORK[n_all] = max(int(dgeev_lwork(n_all, compute_vl=0, compute_vr=1)[0]), 4 * n_all)
-    wr, wi, _, vr, info = dgeev(A0, compute_vl=0, compute_vr=1, lwork=_GEEV_LWORK[n_all])
+    n = A0.shape[0] - 4
+    A, E = A0[:n, :n], A0[:n, n:]
+    if n not in _GEEV_LWORK:
+        _GEEV_LWORK[n] = max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n)
+    wr, wi, _, vr, info = dgeev(A, compute_vl=0, compute_vr=1, lwork=_GEEV_LWORK[n])
     if info != 0:
         return None
-    if not wr.max() < 0:
+    worst = wr.max()
+    if not (worst < 0 and road.mu_max < 0):
+        worst = max(worst, road.mu_max)
         raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
-                                  f"{wr.max():+.4g} rad/s): no steady rms exists")
+                                  f"{worst:+.4g} rad/s): no steady rms exists")
     try:
         vr_inv = np.linalg.inv(vr)
     except np.linalg.LinAlgError:
         return None
-    # LAPACK normalises each eigenvector to unit length, so ||Vr||_F = sqrt(n) and
-    # cond_2(Vr) <= ||Vr||_F ||Vr^-1||_F <= n^1.5 max|Vr^-1|
-    if not n_all**1.5 * np.abs(vr_inv).max() < 1e6:
-        return None
-    lam = wr + 1j * wi
     T, T_inv = _pair_transforms(wi)
-    V = vr @ T          # complex eigenvectors: a pair's columns hold its real and imaginary parts in Vr
-    Vi = T_inv @ vr_inv
-    n = n_all - 4
-    # noise term q (L0 L0' + Phi X + X' Phi'), X = [[0, 0], [0, Xr]]: only Phi's road columns enter
-    Q = np.zeros_like(A0)
-    Q[:, n:] = ((V * np.exp(lam * system.delay)) @ Vi[:, n:]).real @ road.qXr
-    Q += Q.T
-    Q[n:, n:] += road.GGt
-    X = (Vi @ Q @ Vi.conj().T) / -(lam[:, None] + lam.conj())
-    rows = system.R0 @ V                                    # (19, 18): outputs, forces, stroke velocities
+    lam1 = wr + 1j * wi
+    V1i = T_inv @ vr_inv
+    # the road columns in A's eigenbasis: V1^-1 Y = [(V1^-1 E)_ij / (m_j - l_i)] (no solve needed)
+    V1iY = (V1i @ E) / (road.mu[None, :] - lam1[:, None])
+    # LAPACK normalises each eigenvector of A to unit length, so ||V1||_F^2 <= 2 n and ||Y||_F^2 <= 2 n ||V1^-1 Y||_F^2:
+    # ||V||_F^2 <= 2 n (1 + ||V1^-1 Y||_F^2) + 4 and ||V^-1||_F^2 = ||V1^-1||_F^2 + ||V1^-1 Y||_F^2 + 4
+    z2 = _fro2(V1iY)
+    if not (2 * n * (1 + z2) + 4) * (_fro2(V1i) + z2 + 4) < 1e12:
+        return None
+    lam = np.concatenate([lam1, road.mu])
+    Wn = np.concatenate([-V1iY, _EYE4])                     # V^-1[:, road states], (18, 4)
+    WnH = Wn.conj().T
+    delayed = np.exp(lam * system.delay)[:, None] * (Wn @ road.qXr @ WnH)
+    Qt = Wn @ road.GGt @ WnH + delayed + delayed.conj().T
+    X = Qt / -(lam[:, None] + lam.conj())
+    R0 = system.R0
+    vehicle = (R0[:, :n] @ vr) @ T                           # rows @ [V1; 0]
+    rows = np.concatenate([vehicle, vehicle @ V1iY + R0[:, n:]], axis=1)   # (19, 18): outputs, forces, strokes
     M = (rows @ X) @ rows.conj().T
     k, m = system.C0.shape[0], system.U0.shape[0]
     diagonal = M.diagonal().real
     return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], M[k:k + m, k + m:].diagonal().real)
+
+
+_EYE4 = np.eye(4, dtype=complex)
+
+
+def _fro2(M: np.ndarray) -> float:
+    return float(np.vdot(M, M).real)
 
 
 _GEEV_LWORK: dict = {}
