@@ -35,9 +35,12 @@ unit: $(STAMP)
 	$(BIN)/python -m pytest tests --ignore=tests/browser -q
 
 # Every chapter executed once, two at a time (pytest-xdist; loadscope keeps a notebook on one worker).
+# The static explorers render only their first frame here (SUSPENSION_LIB_EXPLORER_FRAMES=initial): nobody
+# reads nbval's output, and in `make test` the strict book build renders every frame (failing on any error)
+# and the browser checks move every slider of the built book.
 NBVAL_WORKERS ?= 2
 notebooks: $(STAMP)
-	$(BIN)/python -m pytest -n $(NBVAL_WORKERS) --dist loadscope --nbval-lax --nbval-current-env chapters -q
+	SUSPENSION_LIB_EXPLORER_FRAMES=initial $(BIN)/python -m pytest -n $(NBVAL_WORKERS) --dist loadscope --nbval-lax --nbval-current-env chapters -q
 
 book-strict: $(STAMP)
 	rm -rf _build/html _build/.doctrees

@@ -119,3 +119,31 @@ def test_check_prints_not_answered_and_never_raises(capsys):
     assert "not yet" in capsys.readouterr().out
     with pytest.raises(KeyError, match="known"):
         exercises.get("no such exercise")
+
+
+def test_explorer_renders_only_its_initial_frame_when_asked(monkeypatch):
+    """make test's notebook run (nbval) sets SUSPENSION_LIB_EXPLORER_FRAMES=initial: one frame, sliders
+    disabled; the book build renders them all (issue 9: each frame rendered once per make test)."""
+    import matplotlib.pyplot as plt
+    import pytest
+    from suspension_lib.book import explorers
+
+    calls = []
+
+    def draw(k, c):
+        calls.append((k, c))
+        fig, ax = plt.subplots(figsize=(2, 2))
+        ax.plot([0, 1], [0, k])
+        return fig
+
+    explorer = explorers.Explorer(draw, {"k": [1.0, 2.0, 3.0], "c": ["a", "b"]}, initial={"k": 2.0, "c": "b"})
+    monkeypatch.setenv(explorers.FRAMES_ENV, "initial")
+    html = explorer.static_html()
+    assert calls == [(2.0, "b")]
+    assert html.count("<img") == 1 and 'data-index="3"' in html and html.count(" disabled") == 2
+    monkeypatch.setenv(explorers.FRAMES_ENV, "all")
+    html = explorer.static_html()
+    assert html.count("<img") == 6 and " disabled" not in html
+    monkeypatch.setenv(explorers.FRAMES_ENV, "some")
+    with pytest.raises(ValueError, match=explorers.FRAMES_ENV):
+        explorer.static_html()

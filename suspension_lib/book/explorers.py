@@ -41,6 +41,21 @@ import matplotlib.pyplot as plt
 #: Largest total size of the frames of one explorer (bytes, as embedded base64 PNG).
 MAX_FRAME_BYTES = 5_000_000
 
+#: Environment variable: ``"initial"`` makes :meth:`Explorer.static` render only the frame shown first, with
+#: the sliders disabled. ``make test`` sets it for the notebook tests (nbval), whose output nobody reads: every
+#: frame is still rendered once in that run, by the strict book build (which fails on any error), and the
+#: browser checks move every slider of the built book. Unset (or ``"all"``): every frame.
+FRAMES_ENV = "SUSPENSION_LIB_EXPLORER_FRAMES"
+
+
+def _frames_mode() -> str:
+    import os
+
+    mode = os.environ.get(FRAMES_ENV, "all")
+    if mode not in ("all", "initial"):
+        raise ValueError(f"{FRAMES_ENV} must be 'all' or 'initial', got {mode!r}")
+    return mode
+
 
 def _default_format(value) -> str:
     if isinstance(value, str):
@@ -164,19 +179,29 @@ class Explorer:
             self._frames = [(values, self.render(**values)) for values in self.combinations()]
         return self._frames
 
+    def _initial_index(self) -> int:
+        index = 0
+        for name in self.sliders:
+            index = index * len(self.sliders[name]) + self.initial[name]
+        return index
+
     # ------------------------------------------------------------------ static view
     def static_html(self) -> str:
         """The HTML of the static explorer (sliders, frames and the script that switches them)."""
-        frames = self.frames()
-        size = sum(math.ceil(len(png) / 3) * 4 for _, png in frames)
+        only_initial = _frames_mode() == "initial" and self._frames is None
+        start = self._initial_index()
+        if only_initial:
+            values = self.combinations()[start]
+            frames = {start: (values, self.render(**values))}
+        else:
+            frames = dict(enumerate(self.frames()))
+        size = sum(math.ceil(len(png) / 3) * 4 for _, png in frames.values())
         if size > MAX_FRAME_BYTES:
             raise ValueError(f"{self.title}: {len(frames)} frames take {size / 1e6:.1f} MB, over the "
                              f"{MAX_FRAME_BYTES / 1e6:.0f} MB budget of a page: use fewer slider values or a lower dpi")
         uid = "sl-explorer-" + uuid.uuid4().hex[:10]
         names = list(self.sliders)
-        start = 0
-        for name in names:
-            start = start * len(self.sliders[name]) + self.initial[name]
+        disabled = " disabled" if only_initial else ""
         controls = []
         for name in names:
             values = self.sliders[name]
@@ -185,10 +210,10 @@ class Explorer:
                 f'<label class="sl-explorer-control"><span class="sl-explorer-name">{html.escape(self.labels[name])}</span>'
                 f'<input type="range" min="0" max="{len(values) - 1}" step="1" value="{self.initial[name]}" '
                 f'data-slider="{html.escape(name)}" data-labels="{html.escape(json.dumps(labels))}" '
-                f'aria-label="{html.escape(self.labels[name])}" aria-valuetext="{html.escape(labels[self.initial[name]])}">'
+                f'aria-label="{html.escape(self.labels[name])}" aria-valuetext="{html.escape(labels[self.initial[name]])}"{disabled}>'
                 f'<output>{html.escape(labels[self.initial[name]])}</output></label>')
         images = []
-        for index, (values, png) in enumerate(frames):
+        for index, (values, png) in frames.items():
             text = ", ".join(f"{self.labels[n]} = {self.label_of(n, values[n])}" for n in names)
             data = base64.b64encode(png).decode("ascii")
             shown = "" if index == start else ' hidden=""'
