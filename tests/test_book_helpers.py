@@ -147,3 +147,47 @@ def test_explorer_renders_only_its_initial_frame_when_asked(monkeypatch):
     monkeypatch.setenv(explorers.FRAMES_ENV, "some")
     with pytest.raises(ValueError, match=explorers.FRAMES_ENV):
         explorer.static_html()
+
+
+def test_lighten_log_ticks_only_on_wide_default_log_axes():
+    import matplotlib
+    matplotlib.use("agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter, ScalarFormatter
+    from suspension_lib.book.plotting import _power_of_ten_label, lighten_log_ticks
+
+    fig, (wide, narrow, custom) = plt.subplots(3, 1)
+    for ax, span in ((wide, 1e4), (narrow, 1e2), (custom, 1e4)):
+        ax.loglog([1.0, span], [1.0, span])
+    custom.xaxis.set_major_formatter(ScalarFormatter())
+    lighten_log_ticks(fig)
+    assert isinstance(wide.xaxis.get_major_formatter(), FuncFormatter)
+    assert isinstance(wide.xaxis.get_minor_formatter(), NullFormatter)
+    assert list(wide.xaxis.get_minor_locator()._subs) == [2.0, 5.0]
+    assert not isinstance(narrow.xaxis.get_major_formatter(), FuncFormatter)    # two decades: left alone
+    assert isinstance(custom.xaxis.get_major_formatter(), ScalarFormatter)      # set by the figure: left alone
+    assert isinstance(custom.xaxis.get_minor_locator(), LogLocator)
+    assert [_power_of_ten_label(v) for v in (1e-2, 1.0, 1e3, 2.0, 0.0)] == ["10\u207b\u00b2", "10\u2070", "10\u00b3", "2", ""]
+    plt.close(fig)
+
+
+def test_use_book_display_renders_figures_through_figure_png():
+    import base64
+    import matplotlib
+    matplotlib.use("agg")
+    import matplotlib.pyplot as plt
+    from IPython.core.interactiveshell import InteractiveShell
+    from suspension_lib.book import plotting
+
+    shell = InteractiveShell.instance()
+    try:
+        plotting.use_book_display()
+        fig, ax = plt.subplots()
+        ax.loglog([1.0, 1e4], [1.0, 1e4])
+        data, _ = shell.display_formatter.format(fig)
+        png = base64.b64decode(data["image/png"])
+        assert png.startswith(b"\x89PNG")
+        assert type(ax.xaxis.get_major_formatter()).__name__ == "FuncFormatter"   # went through figure_png
+        plt.close(fig)
+    finally:
+        InteractiveShell.clear_instance()

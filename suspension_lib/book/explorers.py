@@ -165,13 +165,13 @@ class Explorer:
 
     def render(self, **values) -> bytes:
         """PNG bytes of ``draw(**values)`` (the figure is closed afterwards)."""
+        from .plotting import figure_png
+
         fig = self.draw(**values)
-        buffer = io.BytesIO()
         try:
-            fig.savefig(buffer, format="png", dpi=self.dpi)
+            return figure_png(fig, dpi=self.dpi, bbox_inches=None)
         finally:
             plt.close(fig)
-        return buffer.getvalue()
 
     def frames(self) -> list[tuple[dict, bytes]]:
         """``(values, png)`` for every combination (computed once, then kept)."""

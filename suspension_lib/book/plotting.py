@@ -72,3 +72,74 @@ def mark_point(ax, x, y, text, offset=(6, -14), **style):
     style = {"color": "crimson", "marker": "o", "markersize": 6, "linestyle": "none"} | style
     ax.plot([x], [y], **style)
     ax.annotate(text, (x, y), textcoords="offset points", xytext=offset, fontsize=FONT_PT, color=style["color"])
+
+
+# ---------------------------------------------------------------------------------------------- rendering
+_SUPERSCRIPT = str.maketrans("-0123456789", "\u207b\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079")
+
+
+def _power_of_ten_label(value, _position=None) -> str:
+    """``10⁻²``-style label of a major log tick (plain text with Unicode superscripts: no mathtext to lay out)."""
+    if not value > 0:
+        return ""
+    exponent = np.log10(value)
+    if abs(exponent - round(exponent)) > 1e-9:
+        return f"{value:g}"
+    return "10" + str(int(round(exponent))).translate(_SUPERSCRIPT)
+
+
+def lighten_log_ticks(fig):
+    """Give every log axis of ``fig`` that spans three decades or more minor ticks at 2 and 5 only and plain
+    ``10ⁿ`` labels; return ``fig``.
+
+    matplotlib's default log axis has a minor tick (with grid line and label slot) at 2, 3, ..., 9 of every
+    decade and typesets each major label with mathtext; laying these out is most of the time a book figure
+    takes to render. Axes whose formatter or minor locator a figure function set itself are left alone.
+    """
+    from matplotlib.ticker import FuncFormatter, LogFormatterSciNotation, LogLocator, NullFormatter
+
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() != "log":
+                continue
+            low, high = sorted(axis.get_view_interval())
+            if not (low > 0 and np.log10(high / low) >= 3):
+                continue
+            if type(axis.get_minor_locator()) is LogLocator:
+                axis.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0)))
+                axis.set_minor_formatter(NullFormatter())
+            if type(axis.get_major_formatter()) is LogFormatterSciNotation:
+                axis.set_major_formatter(FuncFormatter(_power_of_ten_label))
+    return fig
+
+
+def figure_png(fig, *, dpi=None, bbox_inches="tight") -> bytes:
+    """PNG bytes of ``fig`` as the book shows it (:func:`lighten_log_ticks`, then ``savefig``)."""
+    import io
+
+    buffer = io.BytesIO()
+    lighten_log_ticks(fig).savefig(buffer, format="png", dpi=dpi, bbox_inches=bbox_inches)
+    return buffer.getvalue()
+
+
+def use_book_display() -> None:
+    """In a notebook, show matplotlib figures through :func:`figure_png` (the chapters call this once).
+
+    Outside IPython it does nothing. The figure is rendered as the inline backend does (PNG, tight bounding
+    box, the backend's resolution).
+    """
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover
+        return
+    shell = get_ipython()
+    if shell is None:
+        return
+    import matplotlib.pyplot as plt  # activates the inline backend first, so that this formatter wins
+    from matplotlib.figure import Figure
+
+    import base64
+
+    dpi = plt.rcParams["figure.dpi"]
+    shell.display_formatter.formatters["image/png"].for_type(
+        Figure, lambda fig: base64.b64encode(figure_png(fig, dpi=dpi)).decode("ascii"))
