@@ -113,10 +113,18 @@ def lighten_log_ticks(fig):
     return fig
 
 
-def figure_png(fig, *, dpi=None, bbox_inches="tight") -> bytes:
-    """PNG bytes of ``fig`` as the book shows it (:func:`lighten_log_ticks`, then ``savefig``)."""
-    import io
+def figure_png(fig, *, dpi=None, bbox_inches="auto") -> bytes:
+    """PNG bytes of ``fig`` as the book shows it (:func:`lighten_log_ticks`, then ``savefig``).
 
+    ``bbox_inches="auto"`` saves the whole canvas of a figure laid out by constrained layout (which keeps every
+    artist inside it, so a tight bounding box would only cost a second drawing pass) and the tight bounding box
+    of any other figure.
+    """
+    import io
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    if bbox_inches == "auto":
+        bbox_inches = None if isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine) else "tight"
     buffer = io.BytesIO()
     lighten_log_ticks(fig).savefig(buffer, format="png", dpi=dpi, bbox_inches=bbox_inches)
     return buffer.getvalue()
@@ -135,8 +143,14 @@ def use_book_display() -> None:
     shell = get_ipython()
     if shell is None:
         return
-    import matplotlib.pyplot as plt  # activates the inline backend first, so that this formatter wins
+    import matplotlib
+    import matplotlib.pyplot as plt
     from matplotlib.figure import Figure
+
+    if matplotlib.get_backend(auto_select=False) in ("inline", "module://matplotlib_inline.backend_inline"):
+        # matplotlib loads its backend lazily; the inline backend registers its own PNG formatter when it
+        # loads, so load it now for this formatter to replace it rather than be replaced
+        import matplotlib_inline.backend_inline  # noqa: F401
 
     import base64
 
