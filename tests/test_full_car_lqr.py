@@ -71,21 +71,36 @@ from suspension_lib.full_car.lqr_studies import (DEFAULT_LOG10_BOUNDS, PenaltyRe
 
 
 def _de_minimum(target, level, seed=3):
-    """An independent global search: differential evolution on power + a steep penalty on violations."""
+    """An independent global search: differential evolution on power + a steep penalty on violations.
+
+    Its cost designs each LQR with ``_fast_gain`` (the Schur route the library's search uses, ~13x faster than
+    the public QZ route of ``penalized_lqr``; test_fast_gain_equals_the_public_lqr checks they agree, and so
+    does the end of this function at DE's optimum) so that the ~250-600 evaluations take ~1-3 s instead of
+    ~24 s. DE's population stage visits the same designs either way (same seed, same costs to ~1e-12); its
+    finite-difference polish is *better* on the fast route (zsav 70 %: 0.0671 hp, the public route stalled at
+    0.0760 hp), so the comparison below is at least as strict as before."""
     passive = rms_response(CAR)
     others = [o for o in ("ad", "zsav", "ztav") if o != target]
 
+    def penalised(power, percent):
+        excess = max(percent[target] - level, 0.0) + sum(max(percent[o] - 100.0, 0.0) for o in others)
+        return power + 10.0 * excess
+
     def cost(z):
         try:
-            r = evaluate(CAR, np.concatenate([10.0 ** z, [1e-3]]), passive=dict(passive, cg=1.0))
+            r = rms_response(CAR, lqr_studies._fast_gain(CAR, np.concatenate([10.0 ** z, [1e-3]])))
         except (RiccatiError, UnstableSystemError):
             return 1e3
-        excess = max(r.percent[target] - level, 0.0) + sum(max(r.percent[o] - 100.0, 0.0) for o in others)
-        return r.power_hp + 10.0 * excess
+        return penalised(r["power_hp"], {o: 100.0 * r[o] / passive[o] for o in ("ad", "zsav", "ztav")})
 
     lo, hi = DEFAULT_LOG10_BOUNDS
-    return scipy.optimize.differential_evolution(cost, [(lo, hi)] * 3, seed=seed, maxiter=8, popsize=6,
-                                                 tol=1e-10, polish=True).fun
+    res = scipy.optimize.differential_evolution(cost, [(lo, hi)] * 3, seed=seed, maxiter=8, popsize=6,
+                                                tol=1e-10, polish=True)
+    # the reference value on the public route (penalized_lqr + rms_response) at DE's optimum
+    public = evaluate(CAR, np.concatenate([10.0 ** res.x, [1e-3]]), passive=dict(passive, cg=1.0))
+    theirs = penalised(public.power_hp, public.percent)
+    assert theirs == pytest.approx(res.fun, rel=1e-6)
+    return theirs
 
 
 @pytest.fixture(scope="module")
