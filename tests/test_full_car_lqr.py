@@ -44,7 +44,9 @@ def test_sweep_index_validated():
 def test_minimum_power_is_never_above_its_seeds():
     sweep = penalty_sweep(CAR, [2.0, 400.0, 4e4, 1e-3], 0, np.geomspace(10.0, 1e4, 9))
     levels = [70.0, 50.0]
-    curve = minimum_power_curve(CAR, "ad", levels, seeds=[r.penalties for r in sweep])
+    # a 3-point grid (27 designs) instead of the default 8 (512): the seeds still join a global search, and
+    # the curve is the same as with the default grid (0.0697 / 0.1121 hp, below the seeds' 0.0776 / 0.1195)
+    curve = minimum_power_curve(CAR, "ad", levels, seeds=[r.penalties for r in sweep], grid_points=3)
     for point in curve:
         assert point.result is not None
         assert point.result.percent["ad"] <= point.level_percent + 1e-3
@@ -105,8 +107,11 @@ def _de_minimum(target, level, seed=3):
 
 @pytest.fixture(scope="module")
 def global_curves():
-    return {"ad": minimum_power_curve(CAR, "ad", [60.0], grid_points=6),
-            "zsav": minimum_power_curve(CAR, "zsav", [70.0, 40.0], grid_points=6)}
+    # 5 grid points per axis (125 designs, was 6: 216): ad 60 % at 0.0932 hp, zsav 70 % at 0.0671 hp, both
+    # within 2 % of differential evolution (0.0939 / 0.0671); with 4 points ad ends at 0.110 hp and the DE
+    # comparison fails, so it still discriminates
+    return {"ad": minimum_power_curve(CAR, "ad", [60.0], grid_points=5),
+            "zsav": minimum_power_curve(CAR, "zsav", [70.0, 40.0], grid_points=5)}
 
 
 def test_global_search_finds_the_minimum_without_seeds(global_curves):
@@ -220,9 +225,11 @@ def test_shared_evaluations_do_not_change_the_answer():
 
     car = FullCar.thesis()
     ls._SHARED.clear()
-    first = ls.minimum_power_curve(car, "zsav", [80.0], grid_points=4)[0]
+    # the 3-point grid is a subset of the 5-point one, so the second search evaluates every grid design of
+    # the first and ~100 more around them: any of those leaking into the repeated search would change it
+    first = ls.minimum_power_curve(car, "zsav", [80.0], grid_points=3)[0]
     ls.minimum_power_curve(car, "ad", [60.0], grid_points=5)   # fills the shared evaluations further
-    again = ls.minimum_power_curve(car, "zsav", [80.0], grid_points=4)[0]
+    again = ls.minimum_power_curve(car, "zsav", [80.0], grid_points=3)[0]
     assert again.result.power_hp == first.result.power_hp
     assert again.evaluations == first.evaluations
     assert again.lowest_reached_percent == first.lowest_reached_percent
