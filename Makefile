@@ -60,14 +60,14 @@ pdf: $(STAMP)
 	mkdir -p _build/html && cp _build/pdf/book.pdf _build/html/book.pdf
 
 # The strict book build executes the notebooks on one core; the unit and notebook tests run beside it on the
-# other (each notebook is executed once by each); then the browser checks read the built book.
+# other (each notebook is executed once by each). Then the browser checks read the built book, beside the
+# exercise sheets (which need no book).
 test: $(STAMP)
 	$(MAKE) --no-print-directory -j2 book-strict unit-then-notebooks
-	$(MAKE) --no-print-directory browser
+	$(MAKE) --no-print-directory -j2 browser exercise-sheets
 
 unit-then-notebooks: unit
 	$(MAKE) --no-print-directory notebooks NBVAL_WORKERS=1
-	$(MAKE) --no-print-directory exercise-sheets
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab chapters $(if $(filter 0,$(shell id -u)),--allow-root,)
