@@ -23,6 +23,7 @@ from ..validation import finite_array, positive_array
 from .model import OUTPUT_NAMES, FullCar
 from .random_response import cg_acceleration_rms, rms_response
 from ..design.lqr import LQRDesign, RiccatiError, output_weighted_lqr
+from ..lti.schur import real_schur
 from ..lti.system import UnstableSystemError
 
 __all__ = ["PENALIZED_OUTPUTS", "penalized_lqr", "PenaltyResult", "evaluate", "penalty_sweep",
@@ -236,10 +237,10 @@ def _fast_gain(car: FullCar, p: np.ndarray, check_stability: bool = True) -> np.
                 e = np.log2(scaling)
                 d = 2.0 ** np.round((e[:n] - e[n:]) / 2)
                 Ds = np.concatenate([d, 1.0 / d])
-                U, sdim = _stable_schur(H / Ds[:, None] * Ds[None, :])
+                _, U, sdim = real_schur(H / Ds[:, None] * Ds[None, :], stable_first=True)
                 U = Ds[:, None] * U
             else:
-                U, sdim = _stable_schur(H)
+                _, U, sdim = real_schur(H, stable_first=True)
             if sdim != n:
                 continue
             K = np.linalg.solve(U[:n, :n].T, U[n:, :n].T).T
@@ -282,28 +283,6 @@ def _hamiltonian_parts(car: FullCar) -> _HamiltonianParts:
             _PARTS.clear()
         entry = _PARTS[id(car)] = (car, parts)
     return entry[1]
-
-
-_GEES_LWORK: dict = {}
-
-
-def _stable_schur(H: np.ndarray):
-    """``(U, sdim)``: the real Schur vectors of ``H`` ordered with the ``sdim`` eigenvalues of negative real
-    part first (LAPACK dgees with its selection callback; scipy's ``schur(sort='lhp')`` adds a workspace query
-    and input checks per call)."""
-    from scipy.linalg.lapack import dgees
-
-    m = H.shape[0]
-    if m not in _GEES_LWORK:
-        _GEES_LWORK[m] = max(int(dgees(_left_half_plane, H, compute_v=1, sort_t=1, lwork=-1)[-2][0]), 3 * m)
-    _, sdim, _, _, U, _, info = dgees(_left_half_plane, H, compute_v=1, sort_t=1, lwork=_GEES_LWORK[m])
-    if info != 0:
-        raise np.linalg.LinAlgError(f"dgees failed (info {info})")
-    return U, sdim
-
-
-def _left_half_plane(re, im):
-    return re < 0.0
 
 
 def _levels(levels_percent) -> np.ndarray:
