@@ -31,6 +31,7 @@ from ..road import RillRoad
 
 HP = 745.7  # W per horsepower, for display
 
+
 @dataclass(frozen=True)
 class AugmentedRoadSystem:
     """The 18-state system of vehicle and road filters driven by the four white noises."""
@@ -43,6 +44,7 @@ class AugmentedRoadSystem:
     intensity: float      # q0
     delay: float          # d (s)
     R0: np.ndarray | None = None  # (19, 18) [C0; U0; V0] stacked (C0, U0, V0 are views of it when built here)
+
 
 def variant_road(car: FullCar, road: RillRoad | None = None) -> RillRoad:
     """``road``, or the variant's own road convention: halved out-of-phase amplitude for the thesis variant.
@@ -67,10 +69,12 @@ def variant_road(car: FullCar, road: RillRoad | None = None) -> RillRoad:
         return road
     return _variant_default_road(car.variant)
 
+
 @functools.lru_cache(maxsize=4)
 def _variant_default_road(variant: str) -> RillRoad:
     # RillRoad is frozen: one instance per variant serves every call (and keys the road-part cache)
     return RillRoad.thesis() if variant == "thesis" else RillRoad()
+
 
 def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
                      closed_loop=None) -> AugmentedRoadSystem:
@@ -81,6 +85,7 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
     ``gain`` then only serves the power.
     """
     return _augmented(car, gain, speed_kmh, road, closed_loop)[0]
+
 
 def _augmented(car, gain, speed_kmh, road, closed_loop):
     """:func:`augmented_system` and the road part it was built from (cached per road, speed and geometry)."""
@@ -105,7 +110,9 @@ def _augmented(car, gain, speed_kmh, road, closed_loop):
     U0[:, :14] = -G
     return AugmentedRoadSystem(A0, L0, C0, U0, V0, part.intensity, part.delay, R0), part
 
+
 _TEMPLATES: dict = {}
+
 
 def _templates(car: FullCar, part: "_RoadPart"):
     """Fresh copies of the augmented matrices ``A0`` and ``R0 = [C0; U0; V0]`` with every block that does not
@@ -128,6 +135,7 @@ def _templates(car: FullCar, part: "_RoadPart"):
         entry = _TEMPLATES[key] = (car, part, A0, L0, R0)
     _, _, A0, L0, R0 = entry
     return A0.copy(), L0, R0.copy()
+
 
 def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, correlated: bool = True) -> np.ndarray:
     """Steady covariance of the augmented state (eq. 3.29).
@@ -176,6 +184,7 @@ def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, corre
             return P
     return solve_lyapunov(A0, noise_term(scipy.linalg.expm(A0 * system.delay)))
 
+
 def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None, *,
                  closed_loop=None) -> dict:
     """Rms of the 11 outputs and the actuator power for a random road (eqs. 3.29-3.35).
@@ -211,6 +220,7 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
     result = _eigen_rms(system, part)
     return result if result is not None else summarise(system, _structured_covariance(system, part))
 
+
 @dataclass(frozen=True)
 class _RoadPart:
     """What does not depend on the vehicle's loop: the road filters, their delay exponential and covariance."""
@@ -230,6 +240,7 @@ class _RoadPart:
     qXr: np.ndarray | None = None      # q Xr
     mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
     mu_max: float = 0.0                # max(mu)
+
 
 @functools.lru_cache(maxsize=128)
 def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track: float, wheelbase: float) -> _RoadPart:
@@ -253,11 +264,13 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
             value.setflags(write=False)
     return parts
 
+
 def _trsyl(T1, T2, C, tranb, isgn):
     X, scale, info = dtrsyl(T1, T2, C, tranb=tranb, isgn=isgn)
     if info < 0 or scale == 0:
         raise np.linalg.LinAlgError(f"dtrsyl failed (info {info})")
     return X / scale
+
 
 def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     """:func:`summarise` of the covariance of eq. 3.29, computed in the eigenbasis of ``A0`` (the fast path of
@@ -322,13 +335,17 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     diagonal = M.diagonal().real
     return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], M[k:k + m, k + m:].diagonal().real)
 
+
 _EYE4 = np.eye(4, dtype=complex)
+
 
 def _fro2(M: np.ndarray) -> float:
     return float(np.vdot(M, M).real)
 
+
 _GEEV_LWORK: dict = {}
 _PAIR_TRANSFORMS: dict = {}
+
 
 def _pair_transforms(wi: np.ndarray):
     """``(T, T^-1)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
@@ -348,6 +365,7 @@ def _pair_transforms(wi: np.ndarray):
         cached = _PAIR_TRANSFORMS[key] = (T, T_inv)
     return cached
 
+
 def _assemble(A0, P11, P12, Q12, road):
     """The 18 x 18 covariance from its blocks, or None when the residual of eq. 3.29 is not small."""
     n = A0.shape[0] - 4
@@ -366,8 +384,10 @@ def _assemble(A0, P11, P12, Q12, road):
     scale = 2 * _fro(A0) * _fro(P) + _fro(Q12) * 1.5 + _fro(road.Q22)
     return P if _fro(R) <= 1e-8 * scale else None
 
+
 def _fro(M: np.ndarray) -> float:
     return float(np.sqrt(np.vdot(M, M).real)) if M.flags.c_contiguous or M.flags.f_contiguous else float(np.linalg.norm(M))
+
 
 def _structured_covariance(system: AugmentedRoadSystem, road: _RoadPart) -> np.ndarray:
     """Eq. 3.29 solved block by block (Bartels-Stewart on one real Schur form of the vehicle's loop).
@@ -409,6 +429,7 @@ def _structured_covariance(system: AugmentedRoadSystem, road: _RoadPart) -> np.n
     P = _assemble(A0, P11, P12, Q12, road)  # None: the residual of the whole equation is not small
     return P if P is not None else delayed_covariance(system)
 
+
 def summarise(system: AugmentedRoadSystem, P: np.ndarray) -> dict:
     """The rms outputs and power from the steady covariance ``P`` of an augmented system.
 
@@ -429,6 +450,7 @@ def summarise(system: AugmentedRoadSystem, P: np.ndarray) -> dict:
     return _summary(((system.C0 @ P) * system.C0).sum(axis=1), (UP * system.U0).sum(axis=1),
                     ((system.V0 @ P) * system.V0).sum(axis=1), (UP * system.V0).sum(axis=1))
 
+
 def _summary(output_variances, su2, sv2, cov) -> dict:
     """The dict of :func:`rms_response` from the output variances and, per corner, the variances of force
     ``su2`` and stroke velocity ``sv2`` and their covariance ``cov``."""
@@ -438,6 +460,7 @@ def _summary(output_variances, su2, sv2, cov) -> dict:
     out["power_hp"] = out["power_W"] / HP
     out["mean_power_W"] = float(cov.sum())
     return out
+
 
 def rms_frequency_domain(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
                          max_hz: float = 5000.0, points: int = 40000) -> dict:
@@ -459,6 +482,7 @@ def rms_frequency_domain(car: FullCar, gain=None, speed_kmh: float = 80.0, road:
     w = 2 * np.pi * f
     variance = np.trapezoid(density, w, axis=1) / np.pi
     return {name: float(np.sqrt(v)) for name, v in zip(OUTPUT_NAMES, variance)}
+
 
 def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
                     duration: float = 400.0, dt: float = 2e-3, seed: int = 0) -> dict:
@@ -491,6 +515,7 @@ def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Rill
     mean_squares = np.mean(y**2, axis=0)
     return {name: float(np.sqrt(v)) for name, v in zip(OUTPUT_NAMES, mean_squares)}
 
+
 def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None) -> float:
     """Rms vertical acceleration of the sprung mass at its c.g., ``h''`` (m/s^2), as in fig. 4.13.
 
@@ -501,6 +526,7 @@ def cg_acceleration_rms(car: FullCar, gain=None, speed_kmh: float = 80.0, road: 
     P = _structured_covariance(system, part)
     row = system.A0[7]
     return float(np.sqrt(max(row @ P @ row, 0.0)))
+
 
 _summarise = summarise  # former private name
 _default_road = variant_road  # former private name
