@@ -76,6 +76,8 @@ bench: $(STAMP)
 	$(BIN)/python bench/bench_frequency_response.py
 	$(BIN)/python bench/bench_rms_response.py
 	$(BIN)/python bench/bench_full_car_control.py
+	$(BIN)/python bench/bench_quarter_car_simulate.py
+	$(BIN)/python bench/bench_preview.py
 
 clean:
 	rm -rf _build chapters/_checks
