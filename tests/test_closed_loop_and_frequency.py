@@ -90,8 +90,10 @@ def test_white_noise_rms_against_frequency_integral():
     loop = CAR.closed_loop(GAIN)
     rms = white_noise_rms(loop, 2.5)
     for i, name in enumerate(loop.output_names):
+        output = loop.output(name)  # built once per output, not once per quadrature point (~3200 of them)
+
         def integrand(w):
-            return abs(frequency_response(loop.output(name), [w / (2 * np.pi)])[0, 0, 0]) ** 2
+            return abs(frequency_response(output, [w / (2 * np.pi)])[0, 0, 0]) ** 2
 
         total = 0.0
         edges = [0, 1, 10, 100, 1000, 1e4, np.inf]

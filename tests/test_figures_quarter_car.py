@@ -77,13 +77,30 @@ def _close():
     plt.close("all")
 
 
+_BUILT: dict = {}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _forget_built_figures():
+    yield
+    _BUILT.clear()
+
+
+def _figure(name):
+    """``FIGURES[name]()``, built once for the module: the column test draws it, the log-axis test reads its
+    curves and limits from the same figure (neither changes it; drawing only lays it out)."""
+    if name not in _BUILT:
+        _BUILT[name] = FIGURES[name]()
+    return _BUILT[name]
+
+
 def _data_axes(fig):
     return [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
 
 
 @pytest.mark.parametrize("name", list(FIGURES))
 def test_figure_fits_the_column_and_has_keys(name):
-    fig = FIGURES[name]()
+    fig = _figure(name)
     assert isinstance(fig, matplotlib.figure.Figure)
     width, _ = fig.get_size_inches()
     assert width <= 7.0, f"{name}: {width} in wide"
@@ -100,7 +117,7 @@ def test_figure_fits_the_column_and_has_keys(name):
 
 @pytest.mark.parametrize("name", [n for n in FIGURES if n not in ("fig_2_1", "fig_2_7", "fig_2_13", "fig_1_3")])
 def test_curves_reach_the_ends_of_a_log_frequency_axis(name):
-    fig = FIGURES[name]()
+    fig = _figure(name)
     for ax in _data_axes(fig):
         if ax.get_xscale() != "log":
             continue

@@ -56,11 +56,12 @@ def test_gramian_by_lyapunov_difference_equals_van_loan(tau):
 
 def test_delay_line_design_converges_to_the_exact_cost_ratio():
     exact = pv.preview_cost_ratio(CAR, 1e-5, 0.1)
-    errors = [abs(pv.delay_line_preview_design(CAR, 1e-5, 0.1, dt).cost_ratio - exact) for dt in (4e-3, 2e-3, 1e-3)]
+    designs = [pv.delay_line_preview_design(CAR, 1e-5, 0.1, dt) for dt in (4e-3, 2e-3, 1e-3)]
+    errors = [abs(d.cost_ratio - exact) for d in designs]
     assert errors[0] > errors[1] > errors[2]
     assert errors[2] < 1e-4
     exact_cost = pv.preview_design(CAR, 1e-5).cost(0.1)
-    assert pv.delay_line_preview_design(CAR, 1e-5, 0.1, 1e-3).cost == pytest.approx(exact_cost, rel=5e-4)
+    assert designs[2].cost == pytest.approx(exact_cost, rel=5e-4)  # the dt = 1e-3 design, designed once
 
 
 def test_delay_line_without_preview_is_the_sampled_lqr():
