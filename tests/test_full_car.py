@@ -91,7 +91,9 @@ def test_fig_3_6_thesis_variant():
 
 def test_covariance_against_frequency_integral():
     r = rms_response(PHYSICAL, speed_kmh=60.0)
-    fd = rms_frequency_domain(PHYSICAL, speed_kmh=60.0)
+    # 10 000 log-spaced points (default 40 000, ~8x slower): the discrepancy is the truncation at 5 kHz (tyre
+    # deflections -3.6e-4, as with 40 000 points); the coarser grid moves it by at most 1.3e-5 (ad, zs: 2.6e-7)
+    fd = rms_frequency_domain(PHYSICAL, speed_kmh=60.0, points=10000)
     for name in OUTPUT_NAMES:
         assert fd[name] == pytest.approx(r[name], rel=2e-3), name
 
