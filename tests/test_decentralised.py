@@ -93,7 +93,9 @@ def test_quarter_car_rill_rms_against_frequency_domain():
     f = np.concatenate([[0.0], np.geomspace(1e-4, 2000.0, 20000)])
     H = frequency_response(loop, f)  # (3, 1, k)
     s = 2j * np.pi * f
-    road_tf = np.stack([(Cr @ np.linalg.solve(si * np.eye(2) - Ar, Gr) + Dr)[0] for si in s], axis=1)  # (2, k)
+    # Cr (sI - Ar)^-1 Gr + Dr at every s, as one batched solve (was a Python loop of 20 001 solves)
+    X = np.linalg.solve(s[:, None, None] * np.eye(2) - Ar, np.broadcast_to(Gr, (s.size,) + np.shape(Gr)))
+    road_tf = (Cr @ X + Dr)[:, 0, :].T  # (2, k)
     density = np.sum(np.abs(H[:, 0, None, :] * road_tf[None]) ** 2, axis=1) * q0
     var = np.trapezoid(density, 2 * np.pi * f, axis=1) / np.pi
     for i, name in enumerate(loop.output_names):
