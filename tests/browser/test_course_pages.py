@@ -1,7 +1,7 @@
 """The chapter and reference pages read as a course, checked in headless Chromium at 1280 px and 390 px.
 
-Each page is loaded once per width (a fresh browser context; MathJax typeset and every image loaded) and
-measured; the tests below each judge one aspect of that measurement, so a failure names the page, the width
+Each page is loaded once, fresh at 390 px (a new browser context; MathJax typeset and every image loaded),
+measured, widened to 1280 px and measured again (see ``_visit``); the tests below each judge one aspect of that measurement, so a failure names the page, the width
 and the check:
 
 - no console error or uncaught exception;
@@ -12,7 +12,7 @@ and the check:
   its own file, or the overlay of ``book/_static/course.js`` for inline images), and that click works;
 - visible (unfolded) code at most 15 % of a chapter page's height, and no check code (``card.claim(``,
   ``card.compare(``, ``card.verify(``, ``card.statement(``, ``assert ``) visible until the reader opens it;
-- every static explorer: each slider moved by keyboard and by setting its value with an ``input`` event shows
+- every static explorer: a slider moved by keyboard, and each slider moved by setting its value with an ``input`` event, shows
   exactly one frame, a different one, and the one whose ``data-values`` match the slider labels (the frame
   the library computed for those values); its frames total at most 5 MB per page; usable at 390 px.
 
@@ -117,9 +117,17 @@ PAGES = chapter_pages() + reference_pages()
 
 
 @functools.lru_cache(maxsize=None)
-def _measure(browser, path: Path, width: int) -> dict:
-    """Load ``path`` at ``width`` px once and measure it (moving the explorers' sliders at 1280 px)."""
-    context = browser.new_context(viewport={"width": width, "height": 900})
+def _visit(browser, path: Path) -> dict:
+    """Load ``path`` once and measure it at both widths: {width: measurement}.
+
+    The page is loaded fresh at 390 px (a phone opens the page at its own width) and measured; then the
+    viewport is widened to 1280 px (as a desktop window is resized: CSS and the course script's resize
+    handler re-lay the page) and it is measured again, and the explorers' sliders are moved and a scaled
+    figure is clicked there. One load instead of one per width: MathJax typesetting, most of a page load,
+    runs once. Console errors at 390 px are those of the load and the phone measurement; at 1280 px all of
+    them (load, resize, slider moves, zoom)."""
+    phone, desktop = WIDTHS[-1], WIDTHS[0]
+    context = browser.new_context(viewport={"width": phone, "height": 900})
     page = context.new_page()
     errors, failed, external = [], [], []
     page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
@@ -127,17 +135,62 @@ def _measure(browser, path: Path, width: int) -> dict:
     page.on("requestfailed", lambda r: failed.append(r.url))
     page.on("request", lambda r: external.append(r.url) if r.url.startswith(("http:", "https:")) else None)
     page.goto(path.as_uri(), wait_until="load")
-    info = page.evaluate(MEASURE)
-    info["failed"], info["external"] = failed, external
-    info["explorer_runs"] = _move_sliders(page) if width == WIDTHS[0] else []
-    info["zoom"] = _try_zoom(page, info) if width == WIDTHS[0] else None
-    info["errors"] = errors
+    small = page.evaluate(MEASURE)
+    small["errors"] = list(errors)
+    small["explorer_runs"], small["zoom"] = [], None
+    page.set_viewport_size({"width": desktop, "height": 900})
+    page.wait_for_function(RESIZED, arg=desktop)
+    wide = page.evaluate(MEASURE)
+    wide["explorer_runs"] = _move_sliders(page)
+    wide["zoom"] = _try_zoom(page, wide)
+    wide["errors"] = errors
+    for info in (small, wide):
+        info["failed"], info["external"] = failed, external
     context.close()
-    return info
+    return {phone: small, desktop: wide}
+
+
+def _measure(browser, path: Path, width: int) -> dict:
+    """The measurement of ``path`` at ``width`` px (both widths come from one load: :func:`_visit`)."""
+    return _visit(browser, path)[width]
+
+
+#: true once the viewport has the new width and two frames have been drawn (the resize event has fired)
+RESIZED = """(width) => window.innerWidth === width && new Promise(r => requestAnimationFrame(() => requestAnimationFrame(() => r(true))))"""
+
+#: in the page: every slider of ``root`` set, by assigning its value and sending an ``input`` event (as a touch
+#: drag does), to its first value (unless there), then through every value, then back to the middle one; the
+#: state before and after each move
+MOVE_BY_INPUT = """(root) => {
+  const state = %s;
+  const runs = [];
+  const sliders = Array.from(root.querySelectorAll('input[type=range]'));
+  sliders.forEach((s, k) => {
+    const n = JSON.parse(s.dataset.labels || '[]').length;
+    if (n < 2) return;
+    const targets = [0];
+    for (let v = 1; v < n; v++) targets.push(v);
+    targets.push(Math.floor(n / 2));
+    let before = state(root);
+    targets.forEach(v => {
+      if (v === before.slider[k]) return;
+      s.value = String(v);
+      s.dispatchEvent(new Event('input', {bubbles: true}));
+      const after = state(root);
+      runs.push({how: `slider ${k} set to ${v} with an input event`, before: before, after: after});
+      before = after;
+    });
+  });
+  return runs;
+}""" % STATE
 
 
 def _move_sliders(page) -> list[dict]:
-    """Move every slider of every static explorer; record what each move showed."""
+    """Move every slider of every static explorer; record what each move showed.
+
+    On each explorer the first slider with two or more values is moved by the keyboard (Home, then
+    ArrowRight through every value), and then every slider is moved through every value by an input event
+    (in the page, in one round trip)."""
     runs = []
     for root in page.locator(".sl-explorer").all():
         root.scroll_into_view_if_needed()
@@ -146,29 +199,22 @@ def _move_sliders(page) -> list[dict]:
         if state["shown"] != 1:
             run["problems"].append(f"{state['shown']} frames shown before any move (expected 1)")
         sliders = root.locator("input[type=range]")
-        for k in range(sliders.count()):
+        counts = root.evaluate("r => Array.from(r.querySelectorAll('input[type=range]'))"
+                               ".map(s => JSON.parse(s.dataset.labels || '[]').length)")
+        movable = [k for k, n in enumerate(counts) if n >= 2]
+        if movable:
+            k = movable[0]
             slider = sliders.nth(k)
-            n = len(json.loads(slider.get_attribute("data-labels")))
-            if n < 2:
-                continue
-            # keyboard: Home, then ArrowRight through every value
             slider.focus()
-            slider.press("Home")
+            page.keyboard.press("Home")
             before = root.evaluate(STATE)
-            for _ in range(n - 1):
-                slider.press("ArrowRight")
+            for _ in range(counts[k] - 1):
+                page.keyboard.press("ArrowRight")
                 after = root.evaluate(STATE)
                 _judge(run, before, after, f"slider {k} by keyboard")
                 before = after
-            # value + input event (as a touch drag does): back to the first value, then the middle one
-            for target in (0, n // 2):
-                if target == before["slider"][k]:
-                    continue
-                slider.evaluate("(s, v) => { s.value = String(v); s.dispatchEvent(new Event('input', {bubbles: true})); }",
-                                target)
-                after = root.evaluate(STATE)
-                _judge(run, before, after, f"slider {k} set to {target} with an input event")
-                before = after
+        for move in root.evaluate(MOVE_BY_INPUT):
+            _judge(run, move["before"], move["after"], move["how"])
         runs.append(run)
     return runs
 
