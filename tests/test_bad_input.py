@@ -32,7 +32,7 @@ DT = 2e-3
 
 @pytest.fixture(scope="module")
 def road():
-    return sim.sinusoid_road_velocity(1.0, 0.05, DT, periods=2, min_duration=0.5)
+    return sim.sinusoid_road_velocity(1.0, 0.05, DT, periods=2, min_duration_s=0.5)
 
 
 @pytest.fixture(scope="module")
@@ -472,7 +472,7 @@ def test_simulation_output_name_and_negative_skip(road):
 def test_white_road_velocity_seed_and_duration():
     with pytest.raises(TypeError, match="seed must be an integer"):
         sim.white_road_velocity(1e-3, 1.0, DT, seed=1.5)
-    with pytest.raises(ValueError, match="duration must be at least one step"):
+    with pytest.raises(ValueError, match="duration_s must be at least one step"):
         sim.white_road_velocity(1e-3, 1e-6, DT, seed=0)
 
 

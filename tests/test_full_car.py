@@ -100,7 +100,7 @@ def test_covariance_against_frequency_integral():
 
 def test_covariance_against_monte_carlo():
     r = rms_response(THESIS)
-    mc = rms_monte_carlo(THESIS, duration=150.0, seed=3)
+    mc = rms_monte_carlo(THESIS, duration_s=150.0, seed=3)
     for name in ("ad", "zsav", "ztav"):
         assert mc[name] == pytest.approx(r[name], rel=0.06), name
 

@@ -164,7 +164,7 @@ def test_frequency_response_without_preview_is_the_lqr_loop():
 
 
 def test_simulation_agrees_with_covariance_within_its_standard_error():
-    sim = pv.simulate_preview(CAR, 1e-5, 0.1, duration=150.0, dt=1e-3, seed=3)
+    sim = pv.simulate_preview(CAR, 1e-5, 0.1, duration_s=150.0, dt=1e-3, seed=3)
     exact = pv.preview_rms(CAR, 1e-5, 0.1)
     for name in ("as", "sd", "td", "u"):
         rms, se = sim[name]
@@ -212,7 +212,7 @@ def test_wheelbase_preview_cost_closed_form_and_ordering(variant):
 def test_full_car_monte_carlo_agrees_with_covariance(thesis_car):
     fp = pv.full_car_preview_design(thesis_car, PENALTIES_4_14, 80.0, mode="wheelbase")
     exact = pv.full_car_preview_rms(fp)
-    mc = pv.full_car_preview_monte_carlo(fp, duration=120.0, dt=1e-3, seed=5)
+    mc = pv.full_car_preview_monte_carlo(fp, duration_s=120.0, dt=1e-3, seed=5)
     for name in ("ad", "zsav", "ztav", "zs3", "zt3"):
         rms, se = mc[name]
         assert abs(rms - exact[name]) < 4 * se, name
@@ -237,7 +237,7 @@ def test_full_car_bad_input(thesis_car):
     lambda car: pv.preview_rms(car, 1e-4, 0.1),
     lambda car: pv.preview_frequency_response(car, 1e-5, 0.1, [1.0]),
     lambda car: pv.delay_line_preview_design(car, 1e-5, 0.01, 1e-2),
-    lambda car: pv.simulate_preview(car, 1e-5, 0.1, duration=10.0, dt=1e-3),
+    lambda car: pv.simulate_preview(car, 1e-5, 0.1, duration_s=10.0, dt=1e-3),
 ])
 def test_quarter_car_functions_refuse_the_full_car_and_a_road_feedthrough(call):
     """The full car (nonzero F) was silently taken with F dropped (preview_rms gave ad = 1567.9)."""
@@ -259,4 +259,4 @@ def test_siso_functions_refuse_two_inputs_by_name():
     with pytest.raises(TypeError, match="car must have one control input"):
         pv.preview_frequency_response(two, 1e-5, 0.1, [1.0])
     with pytest.raises(TypeError, match="car must have one control input"):
-        pv.simulate_preview(two, 1e-5, 0.1, duration=10.0, dt=1e-3)
+        pv.simulate_preview(two, 1e-5, 0.1, duration_s=10.0, dt=1e-3)

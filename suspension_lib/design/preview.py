@@ -709,7 +709,7 @@ def batch_means_rms(signal, batches: int = 20) -> tuple[np.ndarray, np.ndarray]:
 
 
 def simulate_preview(car, control_penalty: float, preview_s: float, road_intensity: float = 1.0, *,
-                     duration: float = 600.0, dt: float = 5e-4, seed: int = 0, batches: int = 20) -> dict:
+                     duration_s: float = 600.0, dt: float = 5e-4, seed: int = 0, batches: int = 20) -> dict:
     """Time-domain simulation of the previewed quarter car on a seeded white road velocity.
 
     The road velocity is held over each step (samples of variance ``q / dt``); the feedforward force is
@@ -726,7 +726,7 @@ def simulate_preview(car, control_penalty: float, preview_s: float, road_intensi
         ``tau`` >= 0 (s).
     road_intensity : float
         Intensity ``q`` of the white road velocity (m^2/s), > 0.
-    duration, dt : float
+    duration_s, dt : float
         Length of the run and step (s), > 0.
     seed : int
         Seed of ``numpy.random.default_rng``.
@@ -742,7 +742,7 @@ def simulate_preview(car, control_penalty: float, preview_s: float, road_intensi
     tau = _nonnegative("preview_s", preview_s)
     q = _positive("road_intensity", road_intensity)
     h = _positive("dt", dt)
-    T = _positive("duration", duration)
+    T = _positive("duration_s", duration_s)
     design = preview_design(car, control_penalty)
     Ac, G = design.A_c, design.gain
     n = Ac.shape[0]
@@ -929,7 +929,7 @@ def full_car_preview_cost(fp: FullCarPreview) -> float:
     return float(fp.system.intensity * J)
 
 
-def full_car_preview_monte_carlo(fp: FullCarPreview, *, duration: float = 400.0, dt: float = 1e-3, seed: int = 0,
+def full_car_preview_monte_carlo(fp: FullCarPreview, *, duration_s: float = 400.0, dt: float = 1e-3, seed: int = 0,
                                  batches: int = 20) -> dict:
     """Simulation of a preview design on the two-track road with the true delay line.
 
@@ -942,7 +942,7 @@ def full_car_preview_monte_carlo(fp: FullCarPreview, *, duration: float = 400.0,
     ----------
     fp : FullCarPreview
         From :func:`full_car_preview_design`.
-    duration, dt : float
+    duration_s, dt : float
         Length of the run and step (s), > 0.
     seed : int
         Seed of ``numpy.random.default_rng``.
@@ -957,7 +957,7 @@ def full_car_preview_monte_carlo(fp: FullCarPreview, *, duration: float = 400.0,
     from ..full_car.model import OUTPUT_NAMES
 
     h = _positive("dt", dt)
-    K = int(round(_positive("duration", duration) / h))
+    K = int(round(_positive("duration_s", duration_s) / h))
     dsg, s = fp.design, fp.system
     Ac, G = dsg.A_c, dsg.gain
     nz = Ac.shape[0]

@@ -485,7 +485,7 @@ def rms_frequency_domain(car: FullCar, gain=None, speed_kmh: float = 80.0, road:
 
 
 def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoad | None = None,
-                    duration: float = 400.0, dt: float = 2e-3, seed: int = 0) -> dict:
+                    duration_s: float = 400.0, dt: float = 2e-3, seed: int = 0) -> dict:
     """The output rms from a seeded simulation with a true delay line between front and rear noises.
 
     The augmented system is discretised exactly for inputs held over each step; the rear noises are the
@@ -493,7 +493,7 @@ def rms_monte_carlo(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Rill
     """
     system = augmented_system(car, gain, speed_kmh, road)
     dt = positive_finite("dt", dt)
-    n = int(round(positive_finite("duration", duration) / dt))
+    n = int(round(positive_finite("duration_s", duration_s) / dt))
     shift = int(round(system.delay / dt))
     rng = np.random.default_rng(seed)
     front = rng.normal(0.0, np.sqrt(system.intensity / dt), (n + shift, 2))

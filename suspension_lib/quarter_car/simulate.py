@@ -388,7 +388,7 @@ def simulate(car, road_velocity, dt: float, *, gain=None, lqg=None, device: str 
     return Simulation(np.arange(n_steps) * dt, out, device)
 
 
-def white_road_velocity(intensity: float, duration: float, dt: float, seed: int) -> np.ndarray:
+def white_road_velocity(intensity: float, duration_s: float, dt: float, seed: int) -> np.ndarray:
     """Samples of a white-noise road velocity of intensity ``q`` (m^2/s) held over steps ``dt``.
 
     Each sample has variance ``q / dt`` so that the held signal has the two-sided spectral density ``q``
@@ -398,7 +398,7 @@ def white_road_velocity(intensity: float, duration: float, dt: float, seed: int)
     ----------
     intensity : float
         ``q`` (m^2/s), > 0.
-    duration : float
+    duration_s : float
         Seconds, > 0, at least one step.
     dt : float
         Step (s), > 0.
@@ -407,34 +407,34 @@ def white_road_velocity(intensity: float, duration: float, dt: float, seed: int)
 
     Returns
     -------
-    numpy.ndarray, shape (round(duration / dt),)
+    numpy.ndarray, shape (round(duration_s / dt),)
         m/s.
     """
     q = positive_finite("intensity", intensity)
     dt = positive_finite("dt", dt)
     seed = integer("seed", seed)
-    n = int(round(positive_finite("duration", duration) / dt))
+    n = int(round(positive_finite("duration_s", duration_s) / dt))
     if n < 1:
-        raise ValueError(f"duration must be at least one step dt = {dt:g} s, got {duration!r}")
+        raise ValueError(f"duration_s must be at least one step dt = {dt:g} s, got {duration_s!r}")
     return np.random.default_rng(seed).normal(0.0, np.sqrt(q / dt), n)
 
 
-def sinusoid_road_velocity(frequency_hz: float, amplitude: float, dt: float, periods: int = 40,
-                           min_duration: float = 8.0) -> np.ndarray:
-    """A road velocity ``amplitude sin(2 pi f t)`` sampled every ``dt`` for ``periods`` periods (at least
-    ``min_duration`` seconds).
+def sinusoid_road_velocity(frequency_hz: float, amplitude_m_s: float, dt: float, periods: int = 40,
+                           min_duration_s: float = 8.0) -> np.ndarray:
+    """A road velocity ``amplitude_m_s sin(2 pi f t)`` sampled every ``dt`` for ``periods`` periods (at least
+    ``min_duration_s`` seconds).
 
     Parameters
     ----------
     frequency_hz : float
         Hz, > 0.
-    amplitude : float
+    amplitude_m_s : float
         m/s, > 0.
     dt : float
         Step (s), > 0.
     periods : int
         >= 1.
-    min_duration : float
+    min_duration_s : float
         Seconds, >= 0.
 
     Returns
@@ -443,11 +443,10 @@ def sinusoid_road_velocity(frequency_hz: float, amplitude: float, dt: float, per
         m/s, N >= 1.
     """
     f = positive_finite("frequency_hz", frequency_hz)
-    amplitude = positive_finite("amplitude", amplitude)
+    amplitude = positive_finite("amplitude_m_s", amplitude_m_s)
     dt = positive_finite("dt", dt)
     periods = positive_integer("periods", periods)
-    min_duration = nonnegative_finite("min_duration", min_duration)
-    duration = max(periods / f, min_duration)
+    duration = max(periods / f, nonnegative_finite("min_duration_s", min_duration_s))
     t = np.arange(max(int(round(duration / dt)), 1)) * dt
     return amplitude * np.sin(2 * np.pi * f * t)
 
