@@ -64,3 +64,23 @@ def built_book():
     if not (HTML / "index.html").exists():
         unavailable(f"the book is not built ({HTML / 'index.html'} missing): run `make book` first")
     return HTML
+
+
+def pytest_collection_finish(session):
+    """Start JupyterLab for ``test_jupyterlab.py`` as soon as it is known to run (its start-up overlaps the
+    checks run before it); ``pytest_sessionfinish`` stops it if the test never took it."""
+    if chromium_path() is None:
+        return
+    for item in session.items:
+        module = getattr(item, "module", None)
+        if module is not None and hasattr(module, "start_early"):
+            module.start_early()
+            break
+
+
+def pytest_sessionfinish(session):
+    import sys
+
+    module = sys.modules.get("test_jupyterlab")
+    if module is not None and hasattr(module, "stop_early"):
+        module.stop_early()

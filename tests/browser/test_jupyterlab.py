@@ -13,6 +13,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.request
 from pathlib import Path
@@ -44,53 +45,101 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture
-def lab(tmp_path):
-    """A JupyterLab server on a copy of the chapters: (base url, token, notebook name)."""
-    chapter = _kernel_explorer_chapter()
-    if chapter is None:
-        pytest.skip("no chapter has a kernel explorer")
-    work = tmp_path / "chapters"
-    shutil.copytree(CHAPTERS, work, ignore=shutil.ignore_patterns("_checks", ".ipynb_checkpoints"))
-    port, token = _free_port(), "sl-test-" + os.urandom(6).hex()
-    args = [str(Path(sys.executable).parent / "jupyter"), "lab", str(work), "--no-browser", f"--port={port}",
-            "--ServerApp.ip=127.0.0.1", f"--IdentityProvider.token={token}", "--ServerApp.open_browser=False"]
-    if os.geteuid() == 0:
-        args.append("--allow-root")  # as `make lab` does when run as root (CI, containers)
-    env = dict(os.environ, JUPYTER_CONFIG_DIR=str(tmp_path / "config"), JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"),
-               JUPYTERLAB_WORKSPACES_DIR=str(tmp_path / "workspaces"))
-    log = open(tmp_path / "lab.log", "w")
-    server = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=work)
-    base = f"http://127.0.0.1:{port}"
-    try:
-        deadline = time.time() + 120
+class _Server:
+    """A JupyterLab server, started headless as `make lab` does, on a copy of the chapters (in a temporary
+    folder, removed by :meth:`stop`)."""
+
+    def __init__(self, chapter: Path):
+        self.chapter = chapter
+        self.folder = Path(tempfile.mkdtemp(prefix="sl-lab-"))
+        work = self.folder / "chapters"
+        shutil.copytree(CHAPTERS, work, ignore=shutil.ignore_patterns("_checks", ".ipynb_checkpoints"))
+        self.port, self.token = _free_port(), "sl-test-" + os.urandom(6).hex()
+        args = [str(Path(sys.executable).parent / "jupyter"), "lab", str(work), "--no-browser", f"--port={self.port}",
+                "--ServerApp.ip=127.0.0.1", f"--IdentityProvider.token={self.token}", "--ServerApp.open_browser=False"]
+        if os.geteuid() == 0:
+            args.append("--allow-root")  # as `make lab` does when run as root (CI, containers)
+        env = dict(os.environ, JUPYTER_CONFIG_DIR=str(self.folder / "config"),
+                   JUPYTER_RUNTIME_DIR=str(self.folder / "runtime"),
+                   JUPYTERLAB_WORKSPACES_DIR=str(self.folder / "workspaces"))
+        self.log_path = self.folder / "lab.log"
+        self.log = open(self.log_path, "w")
+        self.process = subprocess.Popen(args, stdout=self.log, stderr=subprocess.STDOUT, env=env, cwd=work)
+        self.base = f"http://127.0.0.1:{self.port}"
+
+    def wait_ready(self, timeout: float = 120) -> None:
+        deadline = time.time() + timeout
         while True:
             try:
-                with urllib.request.urlopen(f"{base}/api/status?token={token}", timeout=5) as r:
+                with urllib.request.urlopen(f"{self.base}/api/status?token={self.token}", timeout=5) as r:
                     if r.status == 200:
-                        break
+                        return
             except OSError:
                 pass
-            if server.poll() is not None or time.time() > deadline:
-                log.flush()
-                pytest.fail("JupyterLab did not start: " + (tmp_path / "lab.log").read_text()[-2000:])
-            time.sleep(1)
-        yield base, token, chapter.name
-    finally:
-        server.terminate()
+            if self.process.poll() is not None or time.time() > deadline:
+                self.log.flush()
+                pytest.fail("JupyterLab did not start: " + self.log_path.read_text()[-2000:])
+            time.sleep(0.2)
+
+    def stop(self) -> None:
+        self.process.terminate()
         try:
-            server.wait(timeout=20)
+            self.process.wait(timeout=20)
         except subprocess.TimeoutExpired:
-            server.kill()
-        log.close()
+            self.process.kill()
+        self.log.close()
+        shutil.rmtree(self.folder, ignore_errors=True)
 
 
-def _accept_kernel_dialog(page):
-    """JupyterLab may ask which kernel to start: take the proposed one (the venv's Python 3)."""
+_early: list[_Server] = []
+
+
+def start_early() -> None:
+    """Start the server as soon as the session's tests are known (``conftest.pytest_collection_finish``), so
+    that its start-up (some 10 s on a loaded 2-core machine) overlaps the page checks run before this test."""
+    chapter = _kernel_explorer_chapter()
+    if chapter is not None and not _early:
+        _early.append(_Server(chapter))
+
+
+def stop_early() -> None:
+    while _early:
+        _early.pop().stop()
+
+
+@pytest.fixture
+def lab():
+    """A JupyterLab server on a copy of the chapters: (base url, token, notebook name)."""
+    if _early:
+        server = _early.pop()
+    else:
+        chapter = _kernel_explorer_chapter()
+        if chapter is None:
+            pytest.skip("no chapter has a kernel explorer")
+        server = _Server(chapter)
     try:
-        page.locator(".jp-Dialog .jp-mod-accept").click(timeout=5_000)
-    except Exception:  # no dialog: nothing to accept
-        pass
+        server.wait_ready()
+        yield server.base, server.token, server.chapter.name
+    finally:
+        server.stop()
+
+
+DIALOG = ".jp-Dialog .jp-mod-accept"
+HANDLE = ".jp-OutputArea-output .widget-slider .noUi-handle"
+
+
+def _wait_accepting_kernel_dialog(page, condition: str, timeout: float = 180_000):
+    """Wait until ``condition`` (a JS predicate) holds; JupyterLab may ask meanwhile which kernel to start:
+    take the proposed one (the venv's Python 3). Polls instead of waiting a fixed time for a dialog."""
+    check = "(dialog) => !!document.querySelector(dialog) || (%s)()" % condition
+    deadline = time.time() + timeout / 1000
+    while True:
+        page.wait_for_function(check, arg=DIALOG, timeout=max(1.0, deadline - time.time()) * 1000)
+        if page.evaluate("(dialog) => !!document.querySelector(dialog)", DIALOG):
+            page.locator(DIALOG).first.click(timeout=10_000)
+            page.wait_for_function("(dialog) => !document.querySelector(dialog)", arg=DIALOG, timeout=10_000)
+            continue
+        return
 
 
 def test_kernel_explorer_redraws_in_jupyterlab(chromium, lab):
@@ -100,14 +149,13 @@ def test_kernel_explorer_redraws_in_jupyterlab(chromium, lab):
     try:
         page.goto(f"{base}/lab/tree/{name}?token={token}", wait_until="domcontentloaded", timeout=120_000)
         page.wait_for_selector(".jp-Notebook .jp-Cell", timeout=120_000)
-        _accept_kernel_dialog(page)
         # the kernel is up when the status bar says so; "Run All Cells" before that can be lost
-        page.wait_for_function("() => { const bar = document.querySelector('#jp-main-statusbar');"
-                               " return !!bar && /Idle/.test(bar.innerText); }", timeout=180_000)
+        _wait_accepting_kernel_dialog(page, "() => { const bar = document.querySelector('#jp-main-statusbar');"
+                                            " return !!bar && /Idle/.test(bar.innerText); }")
         page.locator(".lm-MenuBar-item", has_text="Run").first.click()
         page.get_by_role("menuitem", name="Run All Cells", exact=True).click()
-        _accept_kernel_dialog(page)
-        handle = page.locator(".jp-OutputArea-output .widget-slider .noUi-handle").first
+        _wait_accepting_kernel_dialog(page, f"() => !!document.querySelector({HANDLE!r})", timeout=RUN_TIMEOUT_MS)
+        handle = page.locator(HANDLE).first
         handle.wait_for(state="attached", timeout=RUN_TIMEOUT_MS)
         output = handle.locator("xpath=ancestor::div[contains(@class, 'jp-OutputArea-output')][1]")
         image = output.locator("img").first
