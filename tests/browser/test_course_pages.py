@@ -109,6 +109,22 @@ STATE = """(root) => {
 }"""
 
 
+#: the scorecard page's tables (measured by _visit on book/scorecard.html at both widths)
+SCORECARD = """() => {
+      const article = document.querySelector('article.bd-article');
+      const tables = Array.from(article.querySelectorAll('table.sl-scorecard-table'));
+      return {
+        summaryRows: article.querySelectorAll('table.sl-scorecard-summary tbody tr').length,
+        chapterLinks: Array.from(article.querySelectorAll('table.sl-scorecard-summary a')).map(a => a.href),
+        coloured: new Set(Array.from(article.querySelectorAll('tr[class^=sl-status-]')).map(r => getComputedStyle(r).backgroundColor)).size,
+        statuses: Array.from(article.querySelectorAll('tr[class^=sl-status-]')).map(r => r.className),
+        sections: Array.from(article.querySelectorAll('section[id^=scorecard-], section > [id^=scorecard-]')).map(s => s.id),
+        overflow: tables.filter(t => t.getBoundingClientRect().width > article.getBoundingClientRect().width + 1
+                                    || t.scrollWidth > t.clientWidth + 1).length,
+      };
+    }"""
+
+
 def _id(path: Path) -> str:
     return path.relative_to(HTML).as_posix()
 
@@ -127,6 +143,7 @@ def _visit(browser, path: Path) -> dict:
     runs once. Console errors at 390 px are those of the load and the phone measurement; at 1280 px all of
     them (load, resize, slider moves, zoom)."""
     phone, desktop = WIDTHS[-1], WIDTHS[0]
+    scorecard = path == HTML / "book" / "scorecard.html"
     context = browser.new_context(viewport={"width": phone, "height": 900})
     page = context.new_page()
     errors, failed, external = [], [], []
@@ -138,9 +155,13 @@ def _visit(browser, path: Path) -> dict:
     small = page.evaluate(MEASURE)
     small["errors"] = list(errors)
     small["explorer_runs"], small["zoom"] = [], None
+    if scorecard:
+        small["scorecard"] = page.evaluate(SCORECARD)
     page.set_viewport_size({"width": desktop, "height": 900})
     page.wait_for_function(RESIZED, arg=desktop)
     wide = page.evaluate(MEASURE)
+    if scorecard:
+        wide["scorecard"] = page.evaluate(SCORECARD)
     wide["explorer_runs"] = _move_sliders(page)
     wide["zoom"] = _try_zoom(page, wide)
     wide["errors"] = errors
@@ -236,11 +257,9 @@ def _judge(run, before, after, how):
 
 def _try_zoom(page, info) -> dict | None:
     """Click the first figure shown below its natural size; the full image must open at natural size."""
-    scaled = page.locator("article img.sl-scaled").all()
-    scaled = [img for img in scaled if img.is_visible()]
-    if not scaled:
+    img = page.locator("article img.sl-scaled:visible").first  # one query, not one is_visible() per image
+    if not img.count():
         return None
-    img = scaled[0]
     natural = img.evaluate("i => i.naturalWidth")
     img.scroll_into_view_if_needed()
     img.click()
@@ -377,23 +396,7 @@ def test_scorecard_page(chromium, built_book):
     if not path.exists():
         unavailable("no scorecard page")
     for width in WIDTHS:
-        context = chromium.new_context(viewport={"width": width, "height": 900})
-        page = context.new_page()
-        page.goto(path.as_uri(), wait_until="load")
-        info = page.evaluate("""() => {
-          const article = document.querySelector('article.bd-article');
-          const tables = Array.from(article.querySelectorAll('table.sl-scorecard-table'));
-          return {
-            summaryRows: article.querySelectorAll('table.sl-scorecard-summary tbody tr').length,
-            chapterLinks: Array.from(article.querySelectorAll('table.sl-scorecard-summary a')).map(a => a.href),
-            coloured: new Set(Array.from(article.querySelectorAll('tr[class^=sl-status-]')).map(r => getComputedStyle(r).backgroundColor)).size,
-            statuses: Array.from(article.querySelectorAll('tr[class^=sl-status-]')).map(r => r.className),
-            sections: Array.from(article.querySelectorAll('section[id^=scorecard-], section > [id^=scorecard-]')).map(s => s.id),
-            overflow: tables.filter(t => t.getBoundingClientRect().width > article.getBoundingClientRect().width + 1
-                                        || t.scrollWidth > t.clientWidth + 1).length,
-          };
-        }""")
-        context.close()
+        info = _info(chromium, path, width)["scorecard"]
         chapters = chapter_pages()
         assert info["summaryRows"] == len(chapters) + 1, f"{width} px: summary rows {info['summaryRows']} for {len(chapters)} chapters"
         for link in info["chapterLinks"]:
