@@ -35,7 +35,7 @@ import numpy as np
 __all__ = [
     "InputTypeError", "UnstableSystemError", "real_number", "positive_finite", "nonnegative_finite",
     "finite_real", "finite_array", "positive_integer", "nonnegative_integer", "integer", "choice",
-    "require_plant", "require_stable", "max_real_part", "require_boolean",
+    "require_plant", "require_stable", "max_real_part", "require_boolean", "positive_array",
 ]
 
 

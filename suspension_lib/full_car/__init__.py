@@ -13,8 +13,8 @@
 Import those three from their modules (``from suspension_lib.full_car.simulate import simulate``).
 """
 
-from .model import (MODAL_NAMES, OUTPUT_NAMES, STATE_NAMES, FullCar, FullCarParams, modal_shapes,
+from .model import (MODAL_NAMES, OUTPUT_NAMES, STATE_NAMES, FullCar, FullCarParams, loop_matrices, modal_shapes,
                     modal_to_physical, newton_model)
 
 __all__ = ["FullCar", "FullCarParams", "OUTPUT_NAMES", "STATE_NAMES", "MODAL_NAMES", "modal_shapes", "modal_to_physical",
-           "newton_model"]
+           "newton_model", "loop_matrices"]
