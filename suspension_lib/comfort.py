@@ -27,7 +27,7 @@ import functools
 
 import numpy as np
 
-from .validation import InputTypeError, finite_array, positive_finite, require_plant
+from .validation import InputTypeError, finite_array, positive_finite, require_boolean, require_plant
 from .lti.system import LinearSystem
 from .lti.covariance import solve_lyapunov
 from .lti.frequency import frequency_response
@@ -151,8 +151,7 @@ def wk_filter(*, band_limiting: bool = True) -> LinearSystem:
     >>> wk_filter().A.shape
     (8, 8)
     """
-    if not isinstance(band_limiting, bool):
-        raise TypeError(f"band_limiting must be True or False, got {band_limiting!r}")
+    require_boolean("band_limiting", band_limiting)
     return _wk_filter(band_limiting)
 
 
@@ -174,8 +173,7 @@ def _wk_filter(band_limiting: bool) -> LinearSystem:
     >>> wk.A.shape
     (8, 8)
     """
-    if not isinstance(band_limiting, bool):
-        raise TypeError(f"band_limiting must be True or False, got {band_limiting!r}")
+    require_boolean("band_limiting", band_limiting)
     A = np.zeros((0, 0))
     B = np.zeros((0, 1))
     C = np.zeros((1, 0))
@@ -355,12 +353,18 @@ def weighted_rms_frequency_domain(system: LinearSystem, output="as", intensity: 
         raise TypeError(f"system must be a LinearSystem, got {type(system).__name__}")
     system.require_stable("the system whose weighted rms is asked")
     i = _output_row(system, output)
-    f = np.geomspace(1e-3, 1e4, 40000) if f_hz is None else finite_array("f_hz", f_hz, (None,))
-    if f.size < 2 or np.any(np.diff(f) <= 0) or f[0] < 0:
-        raise ValueError("f_hz must be increasing, >= 0, with at least two points")
+    f = np.geomspace(1e-3, 1e4, 40000) if f_hz is None else _frequency_grid(f_hz)
     H = frequency_response(system, f)[i, 0]
     density = 2 * W * np.abs(H * iso2631_wk(f, band_limiting=band_limiting)) ** 2
     return float(np.sqrt(np.trapezoid(density, f)))
+
+
+def _frequency_grid(f_hz) -> np.ndarray:
+    """``f_hz`` as an increasing grid (Hz) of at least two points, >= 0 (the quadrature grids here)."""
+    f = finite_array("f_hz", f_hz, (None,))
+    if f.size < 2 or np.any(np.diff(f) <= 0) or f[0] < 0:
+        raise ValueError("f_hz must be increasing, >= 0, with at least two points")
+    return f
 
 
 def weighted_rms_psd(f_hz, psd_one_sided, *, band_limiting: bool = True) -> float:
@@ -382,10 +386,8 @@ def weighted_rms_psd(f_hz, psd_one_sided, *, band_limiting: bool = True) -> floa
     float
         ``a_w`` (m/s^2).
     """
-    f = finite_array("f_hz", f_hz, (None,))
+    f = _frequency_grid(f_hz)
     G = finite_array("psd_one_sided", psd_one_sided, (f.size,))
-    if f.size < 2 or np.any(np.diff(f) <= 0) or f[0] < 0:
-        raise ValueError("f_hz must be increasing, >= 0, with at least two points")
     if np.any(G < 0):
         raise ValueError("psd_one_sided must be >= 0 (a spectral density)")
     return float(np.sqrt(np.trapezoid(np.abs(iso2631_wk(f, band_limiting=band_limiting)) ** 2 * G, f)))

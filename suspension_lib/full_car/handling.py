@@ -34,7 +34,7 @@ import scipy.linalg
 from ..design.lqr import LQRDesign, output_weighted_lqr
 from ..lti.system import UnstableSystemError
 from ..validation import finite_array, finite_real, positive_finite, require_boolean, require_stable
-from .model import OUTPUT_NAMES, FullCar, modal_shapes
+from .model import OUTPUT_NAMES, FullCar, loop_matrices, modal_shapes
 from .simulate import actuator_signs, corner_velocity_rows
 
 __all__ = ["DEFAULT_CG_HEIGHT_M", "GRAVITY", "moment_inputs", "acceleration_inputs", "gravity_matrix",
@@ -150,8 +150,7 @@ def hand_roll_per_g(car: FullCar, cg_height_m: float = DEFAULT_CG_HEIGHT_M, *, t
     """
     p = _car(car).params
     h = positive_finite("cg_height_m", cg_height_m)
-    if not isinstance(tires, bool):
-        raise TypeError(f"tires must be a bool, got {type(tires).__name__}")
+    require_boolean("tires", tires)
     k = _roll_stiffness(p, tires)
     m = p.sprung_mass * GRAVITY * h
     if k <= m:
@@ -181,8 +180,7 @@ def hand_pitch_per_g(car: FullCar, cg_height_m: float = DEFAULT_CG_HEIGHT_M, *, 
     """
     p = _car(car).params
     h = positive_finite("cg_height_m", cg_height_m)
-    if not isinstance(tires, bool):
-        raise TypeError(f"tires must be a bool, got {type(tires).__name__}")
+    require_boolean("tires", tires)
     kf, kr = p.front_stiffness, p.rear_stiffness
     if tires:
         kf = kf * p.front_tire_stiffness / (kf + p.front_tire_stiffness)
@@ -267,10 +265,9 @@ def _feedforward(car, feedforward, cg_height_m) -> np.ndarray:
 
 
 def _loop(car, gain, feedforward, cg_height_m, gravity):
-    if not isinstance(gravity, bool):
-        raise TypeError(f"gravity must be a bool, got {type(gravity).__name__}")
+    require_boolean("gravity", gravity)
     G = _gain(gain)
-    A = car.A - car.B @ G + (gravity_matrix(car, cg_height_m) if gravity else 0.0)
+    A = loop_matrices(car, G)[0] + (gravity_matrix(car, cg_height_m) if gravity else 0.0)
     Kff = _feedforward(car, feedforward, cg_height_m)
     Bin = acceleration_inputs(car, cg_height_m) + car.B @ Kff
     return G, Kff, A, Bin

@@ -39,7 +39,7 @@ import scipy.linalg
 from ..road import RillRoad
 from ..lti.system import UnstableSystemError
 from ..validation import finite_array, positive_finite, require_boolean, require_stable
-from .model import OUTPUT_NAMES, FullCar, modal_shapes
+from .model import OUTPUT_NAMES, FullCar, loop_matrices, modal_shapes
 from .random_response import HP, AugmentedRoadSystem, delayed_covariance, variant_road
 
 __all__ = ["DEVICES", "actuator_signs", "corner_velocity_rows", "FullCarController", "controller_from_gain",
@@ -215,7 +215,7 @@ def linear_loop(car: FullCar, controller=None) -> LinearLoop:
     G, Gr, Ck = k.state_gain, k.road_gain, k.output
     n, nk = 14, k.order
     A = np.zeros((n + nk, n + nk))
-    A[:n, :n] = car.A - car.B @ G
+    A[:n, :n] = loop_matrices(car, G)[0]
     A[:n, n:] = -car.B @ Ck
     A[n:, :n] = k.B_measurement @ k.measurement - k.B_force @ G
     A[n:, n:] = k.A - k.B_force @ Ck

@@ -15,7 +15,7 @@ import numpy as np
 from ...full_car.decentralised import corner_quarter_car
 from ...full_car.handling import hand_roll_per_g, roll_pitch_lqr, roll_per_g
 from ...full_car.lqr_studies import penalized_lqr
-from ...full_car.model import FullCar
+from ...full_car.model import FullCar, loop_matrices
 from ...full_car.random_response import rms_response
 from ._framework import Exercise, Verdict, as_array, numeric, register
 
@@ -110,7 +110,7 @@ def _passive_ad() -> float:
 def _judge_12_4(answer) -> Verdict:
     G = as_array(answer, (4, 14), "a gain G (u = -G x)")
     car = _car()
-    poles = np.linalg.eigvals(car.A - car.B @ G)
+    poles = np.linalg.eigvals(loop_matrices(car, G)[0])
     if np.max(poles.real) >= 0:
         return Verdict(False, "the loop A - B G is unstable: check the sign of your gain (u = -G x).")
     roll = math.degrees(roll_per_g(car, G))
