@@ -236,7 +236,6 @@ class _RoadPart:
     intensity: float
     delay: float
     Q22: np.ndarray | None = None      # the road block of the noise term, q (Gr Gr' + Phi22 Xr + Xr' Phi22')
-    GGt: np.ndarray | None = None      # q Gr Gr' (the direct part of that block)
     qXr: np.ndarray | None = None      # q Xr
     GGt_half: np.ndarray | None = None  # q Gr Gr' / 2
     mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
@@ -255,9 +254,9 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     Q22 = q * (Gr @ Gr.T + cross + cross.T)
     P22 = scipy.linalg.solve_continuous_lyapunov(Ar, -Q22)
     Tr, Zr = scipy.linalg.schur(Ar.T, output="real")
-    parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d, Q22,
-                      q * (Gr @ Gr.T), q * Xr, 0.5 * q * (Gr @ Gr.T), np.diag(Ar).copy(),
-                      float(np.diag(Ar).max()))
+    parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d,
+                      Q22=Q22, qXr=q * Xr, GGt_half=0.5 * q * (Gr @ Gr.T), mu=np.diag(Ar).copy(),
+                      mu_max=float(np.diag(Ar).max()))
     if np.count_nonzero(Ar - np.diag(np.diag(Ar))):
         raise ValueError("the road filter Ar must be diagonal (each road state a first-order filter)")
     for value in vars(parts).values():
@@ -324,8 +323,8 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
         return None
     lam = np.concatenate([lam1, road.mu])
     Wn = np.concatenate([-V1iY, _EYE4])                     # V^-1[:, road states], (18, 4)
-    # Qt = Wn GGt Wn^H + D + D^H with D = diag(e^{l d}) Wn qXr Wn^H; Wn GGt Wn^H is Hermitian, so Qt = S + S^H
-    # with S = (Wn GGt / 2 + diag(e^{l d}) Wn qXr) Wn^H: one product with Wn^H
+    # Qt = Wn (q Gr Gr') Wn^H + D + D^H with D = diag(e^{l d}) Wn qXr Wn^H; the first term is Hermitian, so
+    # Qt = S + S^H with S = (Wn GGt_half + diag(e^{l d}) Wn qXr) Wn^H: one product with Wn^H
     S = (Wn @ road.GGt_half + np.exp(lam * system.delay)[:, None] * (Wn @ road.qXr)) @ Wn.conj().T
     X = (S + S.conj().T) / -(lam[:, None] + lam.conj())
     R0 = system.R0
