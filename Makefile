@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 BUILD_FLAGS := -W -n --keep-going
 
-.PHONY: help install book test unit notebooks book-strict browser lab bench clean exercises exercise-sheets pdf unit-then-notebooks
+.PHONY: help install book test unit notebooks book-strict browser lab bench clean exercises exercise-sheets pdf book-then-browser
 
 help:
 	@echo "make book    build the book into _build/html (creates $(VENV) when missing)"
@@ -27,24 +27,30 @@ $(STAMP): requirements.txt pyproject.toml
 
 install: $(STAMP)
 
+# Each chapter runs once: first two at a time into stamped executed copies (suspension_lib.book.executed),
+# then the book renders those copies (book/_ext/executed_notebooks.py). A chapter whose copy is missing or
+# not current (notebook or library changed since) is executed by the book build itself.
+EXECUTED := _build/executed
 book: $(STAMP)
-	$(BIN)/jupyter-book build . $(BUILD_FLAGS)
+	rm -rf $(EXECUTED)
+	$(BIN)/python -m suspension_lib.book.executed --jobs 2 --out $(EXECUTED) chapters/*.ipynb
+	SUSPENSION_LIB_EXECUTED_DIR=$(EXECUTED) $(BIN)/jupyter-book build . $(BUILD_FLAGS)
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
 unit: $(STAMP)
 	$(BIN)/python -m pytest tests --ignore=tests/browser -q
 
-# Every chapter executed once, two at a time (pytest-xdist; loadscope keeps a notebook on one worker).
-# The static explorers render only their first frame here (SUSPENSION_LIB_EXPLORER_FRAMES=initial): nobody
-# reads nbval's output, and in `make test` the strict book build renders every frame (failing on any error)
-# and the browser checks move every slider of the built book.
+# Every chapter executed once, two at a time (pytest-xdist; loadscope keeps a notebook on one worker). Each
+# chapter that passes leaves its executed copy in $(EXECUTED) (chapters/conftest.py), which the strict book
+# build then renders instead of executing the chapter a second time.
 NBVAL_WORKERS ?= 2
 notebooks: $(STAMP)
-	SUSPENSION_LIB_EXPLORER_FRAMES=initial $(BIN)/python -m pytest -n $(NBVAL_WORKERS) --dist loadscope --nbval-lax --nbval-current-env chapters -q
+	rm -rf $(EXECUTED)
+	SUSPENSION_LIB_EXECUTED_DIR=$(EXECUTED) $(BIN)/python -m pytest -n $(NBVAL_WORKERS) --dist loadscope --nbval-lax --nbval-current-env chapters -q
 
 book-strict: $(STAMP)
 	rm -rf _build/html _build/.doctrees
-	$(BIN)/jupyter-book build . $(BUILD_FLAGS)
+	SUSPENSION_LIB_EXECUTED_DIR=$(EXECUTED) $(BIN)/jupyter-book build . $(BUILD_FLAGS)
 
 # The rendered book in headless Chromium (tests/browser): every page at 1280 and 390 px, the static
 # explorers moved, and JupyterLab running a chapter and moving a kernel explorer.
@@ -55,19 +61,19 @@ browser: $(STAMP)
 # _build/.doctrees) printed by headless Chromium after MathJax has typeset; also copied into the HTML book,
 # whose landing page links to it.
 pdf: $(STAMP)
-	$(BIN)/jupyter-book build . --builder singlehtml -n --keep-going
+	SUSPENSION_LIB_EXECUTED_DIR=$(EXECUTED) $(BIN)/jupyter-book build . --builder singlehtml -n --keep-going
 	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml/book/intro.html _build/pdf/book.pdf
 	mkdir -p _build/html && cp _build/pdf/book.pdf _build/html/book.pdf
 
-# The strict book build executes the notebooks on one core; the unit and notebook tests run beside it on the
-# other (each notebook is executed once by each). Then the browser checks read the built book, beside the
-# exercise sheets (which need no book).
+# Phase 1: the unit tests beside nbval on every chapter (two workers). Phase 2: the strict book build, which
+# renders the chapters nbval just ran (each chapter is executed once per `make test`), then the browser
+# checks on it, beside the exercise sheets (which need no book).
 test: $(STAMP)
-	$(MAKE) --no-print-directory -j2 book-strict unit-then-notebooks
-	$(MAKE) --no-print-directory -j2 browser exercise-sheets
+	$(MAKE) --no-print-directory -j2 unit notebooks
+	$(MAKE) --no-print-directory -j2 book-then-browser exercise-sheets
 
-unit-then-notebooks: unit
-	$(MAKE) --no-print-directory notebooks NBVAL_WORKERS=1
+book-then-browser: book-strict
+	$(MAKE) --no-print-directory browser
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab chapters $(if $(filter 0,$(shell id -u)),--allow-root,)

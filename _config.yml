@@ -38,6 +38,7 @@ latex:
 sphinx:
   local_extensions:
     scorecard_last: book/_ext
+    executed_notebooks: book/_ext   # renders a chapter from the run nbval (make test) or make book just did, if current
     course_pages: book/_ext    # drops sphinx-thebe's scripts; serves book/_static (CSS, figure zoom, explorers); citation labels
   extra_extensions:
     - sphinx-mathjax-offline   # (module name has hyphens) MathJax served from the built book, not a CDN

@@ -42,9 +42,9 @@ import matplotlib.pyplot as plt
 MAX_FRAME_BYTES = 5_000_000
 
 #: Environment variable: ``"initial"`` makes :meth:`Explorer.static` render only the frame shown first, with
-#: the sliders disabled. ``make test`` sets it for the notebook tests (nbval), whose output nobody reads: every
-#: frame is still rendered once in that run, by the strict book build (which fails on any error), and the
-#: browser checks move every slider of the built book. Unset (or ``"all"``): every frame.
+#: the sliders disabled: a quicker run of the notebooks by hand (for example under nbval) that nobody reads.
+#: Such a run leaves no executed copy for the book (``chapters/conftest.py``). Unset (or ``"all"``, as in
+#: ``make book`` and ``make test``): every frame.
 FRAMES_ENV = "SUSPENSION_LIB_EXPLORER_FRAMES"
 
 
