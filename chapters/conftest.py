@@ -7,11 +7,9 @@ only while that stamp is current; otherwise it executes the chapter itself.
 """
 import json
 import os
-import tokenize
 from pathlib import Path
 
 import pytest
-from IPython.core.displayhook import DisplayHook
 
 from suspension_lib.book import executed, explorers
 
@@ -19,17 +17,6 @@ from suspension_lib.book import executed, explorers
 _OUT_DIR = (os.environ.get(executed.EXECUTED_DIR_ENV)
             if os.environ.get(explorers.FRAMES_ENV, "all") == "all" else None)
 _ROOT = Path(__file__).resolve().parents[1]
-
-
-def _as_jupyter_shows(source, outputs):
-    """The outputs as a notebook keeps them. nbval runs cells with ``store_history=False``, so IPython
-    cannot see a cell's closing ``;`` and displays its value; Jupyter (and the book's executor) do not."""
-    outputs = [json.loads(json.dumps(out)) for out in outputs]
-    try:
-        quiet = DisplayHook.semicolon_at_end_of_expression(source)
-    except (SyntaxError, tokenize.TokenError):
-        quiet = False
-    return [out for out in outputs if not (quiet and out.get("output_type") == "execute_result")]
 
 
 def _is_nbval_cell(item) -> bool:
@@ -59,7 +46,7 @@ def pytest_runtest_teardown(item, nextitem):
     path = Path(str(notebook_file.fspath)).resolve()
     source = json.loads(path.read_text(encoding="utf-8"))
     code_sources = [cell["source"] for cell in notebook_file.nb.cells if cell["cell_type"] == "code"]
-    outputs = [_as_jupyter_shows(source, cell_outputs) for source, cell_outputs in zip(code_sources, ran)]
+    outputs = [executed.displayed_outputs(code, cell_outputs) for code, cell_outputs in zip(code_sources, ran)]
     copy = executed.executed_copy(source, outputs)
     target = Path(_OUT_DIR).resolve() / path.relative_to(_ROOT)
     target.parent.mkdir(parents=True, exist_ok=True)

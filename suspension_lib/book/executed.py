@@ -86,6 +86,33 @@ def stamp_for(notebook: dict, fingerprint: str | None = None) -> str:
     return hashlib.sha256(payload.encode()).hexdigest()
 
 
+def displayed_outputs(source: str, outputs: list) -> list[dict]:
+    """The outputs of a cell as Jupyter keeps them: a closing ``;`` hides the cell's value.
+
+    nbval runs each cell with ``store_history=False``, so IPython cannot see the ``;`` and displays the
+    value anyway; Jupyter and the book's executor do not.
+
+    Parameters
+    ----------
+    source : str
+        The cell's code.
+    outputs : list of dict
+        The nbformat outputs the kernel sent.
+    """
+    import tokenize
+
+    from IPython.core.displayhook import DisplayHook
+
+    if not isinstance(source, str):
+        raise ValueError(f"source must be the cell's code as a str, got {type(source).__name__}")
+    outputs = [json.loads(json.dumps(out)) for out in outputs]
+    try:
+        quiet = DisplayHook.semicolon_at_end_of_expression(source)
+    except (SyntaxError, tokenize.TokenError):
+        quiet = False
+    return [out for out in outputs if not (quiet and out.get("output_type") == "execute_result")]
+
+
 def executed_copy(source: dict, outputs: list[list[dict]], fingerprint: str | None = None) -> dict:
     """The executed copy of ``source``: its cells with ``outputs`` filled in, stamped.
 
@@ -168,6 +195,8 @@ def _execute_one(job: tuple[str, str, str, int]) -> tuple[str, str | None]:
     try:
         client.execute()
     except Exception as error:  # the book build runs this notebook again and reports the error in place
+        if getattr(error, "ename", None):          # a cell raised (nbclient's CellExecutionError)
+            return path, f"{error.ename}: {error.evalue}"
         return path, f"{type(error).__name__}: {str(error).splitlines()[0] if str(error) else ''}"
     outputs = [cell.outputs for cell in notebook.cells if cell.cell_type == "code"]
     done = executed_copy(json.loads(nbformat.writes(source)),

@@ -1,0 +1,93 @@
+"""Executed copies: a chapter runs once and the book renders that run, never a stale one."""
+import json
+
+import nbformat
+import pytest
+
+from suspension_lib.book import executed
+
+
+def _notebook(*cells):
+    nb = nbformat.v4.new_notebook()
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.cells = [nbformat.v4.new_code_cell(c) if not c.startswith("#") else nbformat.v4.new_markdown_cell(c)
+                for c in cells]
+    return json.loads(nbformat.writes(nb))
+
+
+def _stream(text):
+    return {"output_type": "stream", "name": "stdout", "text": text}
+
+
+def test_fingerprint_follows_every_file_of_the_package(tmp_path):
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "a.py").write_text("x = 1\n")
+    (tmp_path / "data.json").write_text("{}")
+    first = executed.library_fingerprint(tmp_path)
+    (tmp_path / "sub" / "__pycache__").mkdir()
+    (tmp_path / "sub" / "__pycache__" / "a.cpython-311.pyc").write_bytes(b"cache")
+    assert executed.library_fingerprint(tmp_path) == first
+    (tmp_path / "data.json").write_text('{"k": 1}')
+    assert executed.library_fingerprint(tmp_path) != first
+    with pytest.raises(ValueError, match="package_root"):
+        executed.library_fingerprint(tmp_path / "missing")
+
+
+def test_copy_is_merged_only_while_notebook_and_library_are_unchanged():
+    source = _notebook("# Title", "print('a')", "1 + 1")
+    copy = executed.executed_copy(source, [[_stream("a\n")], [
+        {"output_type": "execute_result", "data": {"text/plain": "2"}, "metadata": {}, "execution_count": 7}]],
+        fingerprint="lib-1")
+    assert [c.get("execution_count") for c in copy["cells"]] == [None, 1, 2]
+    assert copy["cells"][2]["outputs"][0]["execution_count"] == 2
+    merged = executed.merge_outputs(source, copy, fingerprint="lib-1")
+    assert merged["metadata"]["mystnb"] == {"execution_mode": "off"}
+    assert merged["cells"][1]["outputs"] == [_stream("a\n")]
+    nbformat.validate(nbformat.from_dict(merged))
+    assert source["cells"][1]["outputs"] == []          # the notebook itself is untouched
+    with pytest.raises(ValueError, match="stale"):
+        executed.merge_outputs(source, copy, fingerprint="lib-2")
+    edited = _notebook("# Title", "print('b')", "1 + 1")
+    with pytest.raises(ValueError, match="stale"):
+        executed.merge_outputs(edited, copy, fingerprint="lib-1")
+    del copy["metadata"][executed.STAMP_KEY]
+    with pytest.raises(ValueError, match="no stamp"):
+        executed.merge_outputs(source, copy, fingerprint="lib-1")
+
+
+def test_copy_needs_one_output_list_per_code_cell():
+    with pytest.raises(ValueError, match="one entry per code cell"):
+        executed.executed_copy(_notebook("1", "2"), [[]], fingerprint="x")
+    with pytest.raises(ValueError, match="nbformat-4"):
+        executed.stamp_for({"no": "cells"}, "x")
+
+
+@pytest.mark.parametrize("source, shown", [("x = 1\nx;", False), ("x = 1\nx", True), ("x;  # quiet", False),
+                                           ("f(\n  1);", False), ("s = 'a;'\ns", True)])
+def test_closing_semicolon_hides_the_value_as_in_jupyter(source, shown):
+    outputs = [_stream("printed\n"), {"output_type": "execute_result", "data": {"text/plain": "1"},
+                                      "metadata": {}, "execution_count": 1}]
+    kept = executed.displayed_outputs(source, outputs)
+    assert kept[0] == _stream("printed\n")
+    assert (len(kept) == 2) is shown
+    with pytest.raises(ValueError, match="source"):
+        executed.displayed_outputs(["x"], outputs)
+
+
+def test_execute_notebooks_writes_copies_only_for_notebooks_that_ran(tmp_path):
+    good, bad = tmp_path / "book" / "good.ipynb", tmp_path / "book" / "bad.ipynb"
+    good.parent.mkdir()
+    good.write_text(json.dumps(_notebook("import os\nprint(os.path.basename(os.getcwd()))", "2 * 21")))
+    bad.write_text(json.dumps(_notebook("raise RuntimeError('boom')")))
+    results = executed.execute_notebooks([good, bad], tmp_path / "out", root=tmp_path, jobs=2)
+    assert results[str(good)] is None and "boom" in results[str(bad)]
+    copy = json.loads((tmp_path / "out" / "book" / "good.ipynb").read_text())
+    assert not (tmp_path / "out" / "book" / "bad.ipynb").exists()
+    assert copy["cells"][0]["outputs"][0]["text"] == "book\n"        # run in the notebook's own folder
+    assert copy["cells"][1]["outputs"][0]["data"]["text/plain"] == "42"
+    merged = executed.merge_outputs(json.loads(good.read_text()), copy)
+    assert merged["cells"][1]["outputs"][0]["data"]["text/plain"] == "42"
+    with pytest.raises(ValueError, match="jobs"):
+        executed.execute_notebooks([good], tmp_path / "out", root=tmp_path, jobs=0)
+    with pytest.raises(ValueError, match="ipynb"):
+        executed.execute_notebooks([tmp_path / "x.txt"], tmp_path / "out", root=tmp_path)
