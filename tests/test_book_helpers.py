@@ -191,3 +191,18 @@ def test_use_book_display_renders_figures_through_figure_png():
         plt.close(fig)
     finally:
         InteractiveShell.clear_instance()
+
+
+def test_a_sheet_imports_only_its_own_chapter_checkers():
+    """A sheet's first ``check`` loads its chapter's checkers, not all twelve (the sheets ran 3x slower)."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom suspension_lib.book.exercises import judge, NOT_ANSWERED\n"
+            "assert judge('5.1', None).message == NOT_ANSWERED\n"
+            "loaded = sorted(m.rsplit('.', 1)[1] for m in sys.modules if m.startswith('suspension_lib.book.exercises.ch'))\n"
+            "print(loaded)\n"
+            "try:\n    judge('99.1', 1.0)\nexcept KeyError as e:\n    print('12.1' in str(e))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("\n")
+    assert out[0] == "['ch05']"
+    assert out[1] == "True"          # an unknown number still lists every exercise

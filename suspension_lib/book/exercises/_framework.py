@@ -114,9 +114,11 @@ def check(number: str, answer) -> None:
 
 def get(number: str) -> Exercise:
     """The registered exercise ``number`` (``KeyError`` lists the known numbers)."""
-    from . import load_all
+    from . import load_all, load_chapter
 
-    load_all()
+    load_chapter(number)                     # only this chapter's checkers (and what they import)
+    if not isinstance(number, str) or number not in _REGISTRY:
+        load_all()
     if not isinstance(number, str) or number not in _REGISTRY:
         raise KeyError(f"no exercise {number!r}; known: {', '.join(sorted(_REGISTRY, key=_sort_key))}")
     return _REGISTRY[number]
