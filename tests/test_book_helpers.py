@@ -206,3 +206,25 @@ def test_a_sheet_imports_only_its_own_chapter_checkers():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("\n")
     assert out[0] == "['ch05']"
     assert out[1] == "True"          # an unknown number still lists every exercise
+
+
+def test_explorer_renders_each_combination_once_for_both_views():
+    import matplotlib.pyplot as plt
+
+    from suspension_lib.book.explorers import Explorer
+
+    calls = []
+
+    def draw(a, b):
+        calls.append((a, b))
+        fig, ax = plt.subplots(figsize=(2, 1.5))
+        ax.plot([0, 1], [a, b])
+        return fig
+
+    explorer = Explorer(draw, {"a": [0.0, 1.0], "b": [2.0, 3.0, 4.0]})
+    box = explorer.interactive()                       # draws the initial combination
+    html = explorer.static_html()                      # every combination, the initial one not again
+    assert len(calls) == 6 and len(set(calls)) == 6
+    assert html.count("<img") == 6
+    box.controls["b"].value = 4.0                      # a kernel redraw of a known combination reuses it
+    assert len(calls) == 6 and bytes(box.image.value) == explorer.frames()[2][1]   # (a, b) = (0, 4)

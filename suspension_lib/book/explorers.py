@@ -149,6 +149,7 @@ class Explorer:
             raise ValueError(f"dpi must be a positive integer, got {dpi!r}")
         self.dpi = dpi
         self._frames = None
+        self._rendered = {}
 
     # ------------------------------------------------------------------ helpers
     def label_of(self, name: str, value) -> str:
@@ -173,10 +174,19 @@ class Explorer:
         finally:
             plt.close(fig)
 
+    def _frame(self, values: dict) -> bytes:
+        """:meth:`render`, kept per combination: the kernel view's first image and the static view's frame
+        of the same values are one rendering."""
+        key = tuple(repr(values[name]) for name in self.sliders)
+        png = self._rendered.get(key)
+        if png is None:
+            png = self._rendered[key] = self.render(**values)
+        return png
+
     def frames(self) -> list[tuple[dict, bytes]]:
         """``(values, png)`` for every combination (computed once, then kept)."""
         if self._frames is None:
-            self._frames = [(values, self.render(**values)) for values in self.combinations()]
+            self._frames = [(values, self._frame(values)) for values in self.combinations()]
         return self._frames
 
     def _initial_index(self) -> int:
@@ -192,7 +202,7 @@ class Explorer:
         start = self._initial_index()
         if only_initial:
             values = self.combinations()[start]
-            frames = {start: (values, self.render(**values))}
+            frames = {start: (values, self._frame(values))}
         else:
             frames = dict(enumerate(self.frames()))
         size = sum(math.ceil(len(png) / 3) * 4 for _, png in frames.values())
@@ -247,7 +257,7 @@ class Explorer:
                 continuous_update=False, style={"description_width": "160px"}, layout={"width": "520px"})
 
         def redraw(_change=None):
-            image.value = self.render(**{name: c.value for name, c in controls.items()})
+            image.value = self._frame({name: c.value for name, c in controls.items()})
 
         for control in controls.values():
             control.observe(redraw, names="value")

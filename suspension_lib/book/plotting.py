@@ -125,9 +125,44 @@ def figure_png(fig, *, dpi=None, bbox_inches="auto") -> bytes:
 
     if bbox_inches == "auto":
         bbox_inches = None if isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine) else "tight"
+    lighten_log_ticks(fig)
+    import matplotlib
+
+    rc = matplotlib.rcParams
+    if bbox_inches is None and rc["savefig.facecolor"] == rc["savefig.edgecolor"] == "auto" \
+            and not rc["savefig.transparent"]:
+        return _png_in_one_pass(fig, dpi)
     buffer = io.BytesIO()
-    lighten_log_ticks(fig).savefig(buffer, format="png", dpi=dpi, bbox_inches=bbox_inches)
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches=bbox_inches)
     return buffer.getvalue()
+
+
+def _png_in_one_pass(fig, dpi) -> bytes:
+    """The PNG that ``fig.savefig(format="png", dpi=dpi, bbox_inches=None)`` writes, byte for byte, from one
+    drawing pass instead of two: ``savefig`` first draws a figure that has a layout engine without rendering,
+    to lay it out, and then draws it again; ``Figure.draw`` runs the layout engine itself before drawing, so
+    one draw on an Agg canvas lays out and renders (a test compares the bytes with ``savefig``'s)."""
+    import io
+
+    import matplotlib
+    import matplotlib.image
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    dpi = matplotlib.rcParams["savefig.dpi"] if dpi is None else dpi
+    dpi = fig.dpi if dpi == "figure" else dpi
+    old_canvas, old_dpi = fig.canvas, fig.dpi
+    canvas = FigureCanvasAgg(fig)
+    try:
+        fig.dpi = dpi
+        canvas.draw()
+        buffer = io.BytesIO()
+        matplotlib.image.imsave(buffer, canvas.buffer_rgba(), format="png", origin="upper", dpi=dpi,
+                                metadata={"Software": f"Matplotlib version{matplotlib.__version__}, "
+                                                      "https://matplotlib.org/"})
+        return buffer.getvalue()
+    finally:
+        fig.dpi = old_dpi
+        fig.set_canvas(old_canvas)
 
 
 def use_book_display() -> None:

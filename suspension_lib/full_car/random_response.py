@@ -16,11 +16,12 @@ for zero-mean jointly Gaussian ``u, v`` its rms is ``s_u s_v sqrt(1 + 2 rho^2)``
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-from scipy.linalg.lapack import dgeev, dgeev_lwork, dtrsyl
+from scipy.linalg.lapack import dgeev, dgeev_lwork, dgetrf, dgetri, dgetri_lwork, dtrsyl
 
 from ..validation import InputTypeError, finite_array, positive_finite
 from ..lti.system import UnstableSystemError
@@ -240,6 +241,7 @@ class _RoadPart:
     GGt_half: np.ndarray | None = None  # q Gr Gr' / 2
     mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
     mu_max: float = 0.0                # max(mu)
+    noise_blocks: np.ndarray | None = None  # [GGt_half, qXr], (4, 8)
 
 
 @functools.lru_cache(maxsize=128)
@@ -256,7 +258,8 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     Tr, Zr = scipy.linalg.schur(Ar.T, output="real")
     parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d,
                       Q22=Q22, qXr=q * Xr, GGt_half=0.5 * q * (Gr @ Gr.T), mu=np.diag(Ar).copy(),
-                      mu_max=float(np.diag(Ar).max()))
+                      mu_max=float(np.diag(Ar).max()),
+                      noise_blocks=np.concatenate([0.5 * q * (Gr @ Gr.T), q * Xr], axis=1))
     if np.count_nonzero(Ar - np.diag(np.diag(Ar))):
         raise ValueError("the road filter Ar must be diagonal (each road state a first-order filter)")
     for value in vars(parts).values():
@@ -297,9 +300,12 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     A0 = system.A0
     n = A0.shape[0] - 4
     A, E = A0[:n, :n], A0[:n, n:]
-    if n not in _GEEV_LWORK:
-        _GEEV_LWORK[n] = max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n)
-    wr, wi, _, vr, info = dgeev(A, compute_vl=0, compute_vr=1, lwork=_GEEV_LWORK[n])
+    lwork = _GEEV_LWORK.get(n)
+    if lwork is None:
+        lwork = _GEEV_LWORK[n] = (max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n),
+                                  max(int(dgetri_lwork(n)[0]), n))
+    # a Fortran-ordered copy (LAPACK's layout) may be overwritten; f2py's own conversion of the slice is slower
+    wr, wi, _, vr, info = dgeev(np.array(A, order="F"), compute_vl=0, compute_vr=1, lwork=lwork[0], overwrite_a=1)
     if info != 0:
         return None
     worst = wr.max()
@@ -307,33 +313,47 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
         worst = max(worst, road.mu_max)
         raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
                                   f"{worst:+.4g} rad/s): no steady rms exists")
-    try:
-        vr_inv = np.linalg.inv(vr)
-    except np.linalg.LinAlgError:
+    lu, piv, info = dgetrf(vr)
+    if info != 0:
         return None
-    T, T_inv = _pair_transforms(wi)
-    lam1 = wr + 1j * wi
-    V1i = T_inv @ vr_inv
+    vr_inv, info = dgetri(lu, piv, lwork=lwork[1], overwrite_lu=1)
+    if info != 0:
+        return None
+    T, T_inv, pair_weight = _pair_transforms(wi)
+    lam = np.empty(n + 4, dtype=complex)
+    lam.real[:n] = wr
+    lam.imag[:n] = wi
+    lam[n:] = road.mu
+    lam1 = lam[:n]
     # the road columns in A's eigenbasis: V1^-1 Y = [(V1^-1 E)_ij / (m_j - l_i)] (no solve needed)
-    V1iY = (V1i @ E) / (road.mu[None, :] - lam1[:, None])
+    V1iY = (T_inv @ (vr_inv @ E)) / (road.mu - lam1[:, None])
     # LAPACK normalises each eigenvector of A to unit length, so ||V1||_F^2 <= 2 n and ||Y||_F^2 <= 2 n ||V1^-1 Y||_F^2:
-    # ||V||_F^2 <= 2 n (1 + ||V1^-1 Y||_F^2) + 4 and ||V^-1||_F^2 = ||V1^-1||_F^2 + ||V1^-1 Y||_F^2 + 4
+    # ||V||_F^2 <= 2 n (1 + ||V1^-1 Y||_F^2) + 4 and ||V^-1||_F^2 = ||V1^-1||_F^2 + ||V1^-1 Y||_F^2 + 4, where
+    # ||V1^-1||_F^2 = ||T^-1 Vr^-1||_F^2 weighs the squared rows of Vr^-1 by 1 (real pole) or 1/2 (pair)
     z2 = _fro2(V1iY)
-    if not (2 * n * (1 + z2) + 4) * (_fro2(V1i) + z2 + 4) < 1e12:
+    if not (2 * n * (1 + z2) + 4) * (pair_weight @ np.einsum("ij,ij->i", vr_inv, vr_inv) + z2 + 4) < 1e12:
         return None
-    lam = np.concatenate([lam1, road.mu])
-    Wn = np.concatenate([-V1iY, _EYE4])                     # V^-1[:, road states], (18, 4)
+    Wn = np.empty((n + 4, 4), dtype=complex)                 # V^-1[:, road states], (18, 4)
+    np.negative(V1iY, out=Wn[:n])
+    Wn[n:] = _EYE4
     # Qt = Wn (q Gr Gr') Wn^H + D + D^H with D = diag(e^{l d}) Wn qXr Wn^H; the first term is Hermitian, so
     # Qt = S + S^H with S = (Wn GGt_half + diag(e^{l d}) Wn qXr) Wn^H: one product with Wn^H
-    S = (Wn @ road.GGt_half + np.exp(lam * system.delay)[:, None] * (Wn @ road.qXr)) @ Wn.conj().T
-    X = (S + S.conj().T) / -(lam[:, None] + lam.conj())
+    both = Wn @ road.noise_blocks                           # [Wn GGt_half, Wn qXr], (18, 8)
+    S = (both[:, :4] + np.exp(lam * system.delay)[:, None] * both[:, 4:]) @ Wn.conj().T
+    # X = -(S + S^H) o C with the Hermitian C_ij = 1 / (l_i + conj(l_j)); for rows r, r X r^H = -(Z + Z^H)
+    # with Z = r (S o C) r^H, so S + S^H is never formed: the diagonal is -2 Re Z_ii, the cross terms
+    # -(Re Z_ij + Re Z_ji)
+    S /= np.add.outer(lam, lam.conj())
     R0 = system.R0
-    vehicle = (R0[:, :n] @ vr) @ T                           # rows @ [V1; 0]
-    rows = np.concatenate([vehicle, vehicle @ V1iY + R0[:, n:]], axis=1)   # (19, 18): outputs, forces, strokes
-    M = (rows @ X) @ rows.conj().T
+    rows = np.empty((R0.shape[0], n + 4), dtype=complex)  # (19, 18): outputs, forces, strokes in the eigenbasis
+    np.matmul(R0[:, :n] @ vr, T, out=rows[:, :n])           # rows @ [V1; 0]
+    np.matmul(rows[:, :n], V1iY, out=rows[:, n:])
+    rows[:, n:] += R0[:, n:]
+    Z = (rows @ S) @ rows.conj().T
     k, m = system.C0.shape[0], system.U0.shape[0]
-    diagonal = M.diagonal().real
-    return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], M[k:k + m, k + m:].diagonal().real)
+    diagonal = (-2.0 * Z.diagonal().real).tolist()
+    cross = (-(Z[k:k + m, k + m:].diagonal().real + Z[k + m:, k:k + m].diagonal().real)).tolist()
+    return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], cross)
 
 
 _EYE4 = np.eye(4, dtype=complex)
@@ -348,21 +368,24 @@ _PAIR_TRANSFORMS: dict = {}
 
 
 def _pair_transforms(wi: np.ndarray):
-    """``(T, T^-1)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
+    """``(T, T^-1, w)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
     (``wi[j] > 0``, ``wi[j + 1] = -wi[j]``) as its real and imaginary parts, so ``T = [[1, 1], [i, -i]]`` on the
-    pair's two columns and ``T^-1 = [[1, -i], [1, i]] / 2`` (cached per pattern of pairs)."""
+    pair's two columns and ``T^-1 = [[1, -i], [1, i]] / 2``; ``w`` weighs the squared rows of ``Vr^-1`` so that
+    ``w @ |rows|^2 = ||T^-1 Vr^-1||_F^2`` (1 for a real pole, 1/2 for a pair's two rows). Cached per pattern."""
     key = (wi > 0).tobytes()
     cached = _PAIR_TRANSFORMS.get(key)
     if cached is None:
         n = wi.size
         T = np.eye(n, dtype=complex)
         T_inv = np.eye(n, dtype=complex)
+        weight = np.ones(n)
         for j in np.flatnonzero(wi > 0):
             T[j:j + 2, j:j + 2] = [[1.0, 1.0], [1j, -1j]]
             T_inv[j:j + 2, j:j + 2] = [[0.5, -0.5j], [0.5, 0.5j]]
+            weight[j:j + 2] = 0.5
         if len(_PAIR_TRANSFORMS) >= 64:
             _PAIR_TRANSFORMS.clear()
-        cached = _PAIR_TRANSFORMS[key] = (T, T_inv)
+        cached = _PAIR_TRANSFORMS[key] = (T, T_inv, weight)
     return cached
 
 
@@ -453,12 +476,18 @@ def summarise(system: AugmentedRoadSystem, P: np.ndarray) -> dict:
 
 def _summary(output_variances, su2, sv2, cov) -> dict:
     """The dict of :func:`rms_response` from the output variances and, per corner, the variances of force
-    ``su2`` and stroke velocity ``sv2`` and their covariance ``cov``."""
-    out = dict(zip(OUTPUT_NAMES, np.sqrt(np.maximum(output_variances, 0.0)).tolist()))
-    rms_power = np.sqrt(np.maximum(su2 * sv2 + 2 * cov**2, 0.0))  # s_u s_v sqrt(1 + 2 rho^2)
-    out["power_W"] = float(rms_power.sum())
-    out["power_hp"] = out["power_W"] / HP
-    out["mean_power_W"] = float(cov.sum())
+    ``su2`` and stroke velocity ``sv2`` and their covariance ``cov`` (sequences of floats; a handful of
+    numbers, so plain floats are quicker than arrays)."""
+    out = {name: math.sqrt(v) if v > 0 else 0.0 for name, v in zip(OUTPUT_NAMES, map(float, output_variances))}
+    power = 0.0
+    mean_power = 0.0
+    for u2, v2, c in zip(map(float, su2), map(float, sv2), map(float, cov)):
+        p2 = u2 * v2 + 2 * c * c                       # s_u^2 s_v^2 (1 + 2 rho^2)
+        power += math.sqrt(p2) if p2 > 0 else 0.0
+        mean_power += c
+    out["power_W"] = power
+    out["power_hp"] = power / HP
+    out["mean_power_W"] = mean_power
     return out
 
 
