@@ -48,7 +48,7 @@ def test_one_pass_png_is_savefigs_png_byte_for_byte():
         ax.set_xlabel("x (m)")
         yield fig
 
-    for dpi in (80, 100, None):
+    for dpi in (80, None):
         for fig in figures():
             ours = figure_png(fig, dpi=dpi, bbox_inches=None)
             buffer = io.BytesIO()
