@@ -90,40 +90,56 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
 
 def _augmented(car, gain, speed_kmh, road, closed_loop):
     """:func:`augmented_system` and the road part it was built from (cached per road, speed and geometry)."""
+    A, _, R0, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
+    A0, L0, _, _ = _templates(car, part)
+    A0[:14, :14] = A
+    return AugmentedRoadSystem(A0, L0, R0[:11], R0[11:15], R0[15:], part.intensity, part.delay, R0), part
+
+
+def _loop_and_rows(car, gain, speed_kmh, road, closed_loop):
+    """The vehicle's closed-loop matrix ``A`` (14 x 14), its coupling ``E`` to the road states (14 x 4,
+    read-only), the rows ``R0 = [C0; U0; V0]`` (19 x 18) of the
+    augmented outputs, forces and stroke velocities, and the road part: what :func:`rms_response` needs,
+    without assembling the 18 x 18 augmented matrix."""
     if not isinstance(car, FullCar):
         raise InputTypeError(f"car must be a FullCar, got {type(car).__name__}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
     road = variant_road(car, road)
-    G = np.zeros((4, 14)) if gain is None else finite_array("gain", gain, (4, 14))
     p = car.params
     part = _road_part(road, speed, p.front_track, p.rear_track, p.wheelbase)
-    A0, L0, R0 = _templates(car, part)
-    C0, U0, V0 = R0[:11], R0[11:15], R0[15:]
+    _, _, R0, E = _templates(car, part, rows_only=True)
     if closed_loop is None:
-        A0[:14, :14], C0[:, :14] = loop_matrices(car, G)
+        G = _ZERO_GAIN if gain is None else gain
+        A, R0[:11, :14] = loop_matrices(car, G)     # which checks the gain (real, finite, (4, 14))
+        G = np.asarray(G, dtype=float)
     else:
-        Acl = finite_array("closed_loop", closed_loop, (14, 14))
+        G = np.zeros((4, 14)) if gain is None else finite_array("gain", gain, (4, 14))
+        A = finite_array("closed_loop", closed_loop, (14, 14))
         Ccl = np.array(car.C, dtype=float)
         driver = np.array([1.0, -p.driver_x, p.driver_y])
-        Ccl[0] = driver @ Acl[7:10]
-        A0[:14, :14] = Acl
-        C0[:, :14] = Ccl
-    U0[:, :14] = -G
-    return AugmentedRoadSystem(A0, L0, C0, U0, V0, part.intensity, part.delay, R0), part
+        Ccl[0] = driver @ A[7:10]
+        R0[:11, :14] = Ccl
+    np.negative(G, out=R0[11:15, :14])
+    return A, E, R0, part
 
 
 _TEMPLATES: dict = {}
+_ZERO_GAIN = np.zeros((4, 14))
+_ZERO_GAIN.setflags(write=False)
 
 
-def _templates(car: FullCar, part: "_RoadPart"):
+def _templates(car: FullCar, part: "_RoadPart", rows_only: bool = False):
     """Fresh copies of the augmented matrices ``A0`` and ``R0 = [C0; U0; V0]`` with every block that does not
-    depend on the loop filled in (road filter, road-to-vehicle coupling, stroke velocities), and the noise
-    input ``L0`` (read-only); kept for the last few cars and roads."""
+    depend on the loop filled in (road filter, road-to-vehicle coupling ``E``, stroke velocities), the noise
+    input ``L0`` and ``E`` itself (both read-only); kept for the last few cars and roads. ``rows_only``: ``A0``
+    is not copied (None)."""
     key = (id(car), id(part))
     entry = _TEMPLATES.get(key)
     if entry is None or entry[0] is not car or entry[1] is not part:
         A0 = np.zeros((18, 18))
-        A0[:14, 14:] = car.L @ part.XF
+        E = car.L @ part.XF
+        E.setflags(write=False)
+        A0[:14, 14:] = E
         A0[14:, 14:] = part.Ar
         L0 = np.zeros((18, 4))
         L0[14:] = part.Gr
@@ -133,9 +149,9 @@ def _templates(car: FullCar, part: "_RoadPart"):
         R0[15:, 10:14] = modal_shapes(car.params).T
         if len(_TEMPLATES) >= 32:
             _TEMPLATES.pop(next(iter(_TEMPLATES)))
-        entry = _TEMPLATES[key] = (car, part, A0, L0, R0)
-    _, _, A0, L0, R0 = entry
-    return A0.copy(), L0, R0.copy()
+        entry = _TEMPLATES[key] = (car, part, A0, L0, R0, E)
+    _, _, A0, L0, R0, E = entry
+    return (None if rows_only else A0.copy()), L0, R0.copy(), E
 
 
 def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, correlated: bool = True) -> np.ndarray:
@@ -217,9 +233,12 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
     ValueError
         For a speed <= 0, a gain of the wrong shape or non-finite values.
     """
+    A, E, R0, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
+    result = _eigen_rms_blocks(A, E, R0, 11, 4, part, part.delay)
+    if result is not None:
+        return result
     system, part = _augmented(car, gain, speed_kmh, road, closed_loop)
-    result = _eigen_rms(system, part)
-    return result if result is not None else summarise(system, _structured_covariance(system, part))
+    return summarise(system, _structured_covariance(system, part))
 
 
 @dataclass(frozen=True)
@@ -299,7 +318,14 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     """
     A0 = system.A0
     n = A0.shape[0] - 4
-    A, E = A0[:n, :n], A0[:n, n:]
+    return _eigen_rms_blocks(A0[:n, :n], A0[:n, n:], system.R0, system.C0.shape[0], system.U0.shape[0], road,
+                             system.delay)
+
+
+def _eigen_rms_blocks(A, E, R0, k, m, road, delay) -> dict | None:
+    """:func:`_eigen_rms` from the blocks: the loop ``A`` (n x n), the coupling ``E`` (n x 4) and the rows
+    ``R0`` (k outputs, m forces, m stroke velocities; n + 4 columns)."""
+    n = A.shape[0]
     lwork = _GEEV_LWORK.get(n)
     if lwork is None:
         lwork = _GEEV_LWORK[n] = (max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n),
@@ -319,19 +345,16 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     vr_inv, info = dgetri(lu, piv, lwork=lwork[1], overwrite_lu=1)
     if info != 0:
         return None
-    T, T_inv, pair_weight = _pair_transforms(wi)
-    lam = np.empty(n + 4, dtype=complex)
-    lam.real[:n] = wr
-    lam.imag[:n] = wi
-    lam[n:] = road.mu
+    T, T_inv = _pair_transforms(wi)
+    lam = np.concatenate((wr + 1j * wi, road.mu))
     lam1 = lam[:n]
     # the road columns in A's eigenbasis: V1^-1 Y = [(V1^-1 E)_ij / (m_j - l_i)] (no solve needed)
     V1iY = (T_inv @ (vr_inv @ E)) / (road.mu - lam1[:, None])
     # LAPACK normalises each eigenvector of A to unit length, so ||V1||_F^2 <= 2 n and ||Y||_F^2 <= 2 n ||V1^-1 Y||_F^2:
     # ||V||_F^2 <= 2 n (1 + ||V1^-1 Y||_F^2) + 4 and ||V^-1||_F^2 = ||V1^-1||_F^2 + ||V1^-1 Y||_F^2 + 4, where
-    # ||V1^-1||_F^2 = ||T^-1 Vr^-1||_F^2 weighs the squared rows of Vr^-1 by 1 (real pole) or 1/2 (pair)
+    # ||V1^-1||_F^2 = ||T^-1 Vr^-1||_F^2 <= ||Vr^-1||_F^2 (T^-1 weighs the squared rows of Vr^-1 by 1 or 1/2)
     z2 = _fro2(V1iY)
-    if not (2 * n * (1 + z2) + 4) * (pair_weight @ np.einsum("ij,ij->i", vr_inv, vr_inv) + z2 + 4) < 1e12:
+    if not (2 * n * (1 + z2) + 4) * (_fro2(vr_inv) + z2 + 4) < 1e12:
         return None
     Wn = np.empty((n + 4, 4), dtype=complex)                 # V^-1[:, road states], (18, 4)
     np.negative(V1iY, out=Wn[:n])
@@ -339,18 +362,16 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     # Qt = Wn (q Gr Gr') Wn^H + D + D^H with D = diag(e^{l d}) Wn qXr Wn^H; the first term is Hermitian, so
     # Qt = S + S^H with S = (Wn GGt_half + diag(e^{l d}) Wn qXr) Wn^H: one product with Wn^H
     both = Wn @ road.noise_blocks                           # [Wn GGt_half, Wn qXr], (18, 8)
-    S = (both[:, :4] + np.exp(lam * system.delay)[:, None] * both[:, 4:]) @ Wn.conj().T
+    S = (both[:, :4] + np.exp(lam * delay)[:, None] * both[:, 4:]) @ Wn.conj().T
     # X = -(S + S^H) o C with the Hermitian C_ij = 1 / (l_i + conj(l_j)); for rows r, r X r^H = -(Z + Z^H)
     # with Z = r (S o C) r^H, so S + S^H is never formed: the diagonal is -2 Re Z_ii, the cross terms
     # -(Re Z_ij + Re Z_ji)
     S /= np.add.outer(lam, lam.conj())
-    R0 = system.R0
     rows = np.empty((R0.shape[0], n + 4), dtype=complex)  # (19, 18): outputs, forces, strokes in the eigenbasis
     np.matmul(R0[:, :n] @ vr, T, out=rows[:, :n])           # rows @ [V1; 0]
     np.matmul(rows[:, :n], V1iY, out=rows[:, n:])
     rows[:, n:] += R0[:, n:]
     Z = (rows @ S) @ rows.conj().T
-    k, m = system.C0.shape[0], system.U0.shape[0]
     diagonal = (-2.0 * Z.diagonal().real).tolist()
     cross = (-(Z[k:k + m, k + m:].diagonal().real + Z[k + m:, k:k + m].diagonal().real)).tolist()
     return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], cross)
@@ -368,24 +389,21 @@ _PAIR_TRANSFORMS: dict = {}
 
 
 def _pair_transforms(wi: np.ndarray):
-    """``(T, T^-1, w)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
+    """``(T, T^-1)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
     (``wi[j] > 0``, ``wi[j + 1] = -wi[j]``) as its real and imaginary parts, so ``T = [[1, 1], [i, -i]]`` on the
-    pair's two columns and ``T^-1 = [[1, -i], [1, i]] / 2``; ``w`` weighs the squared rows of ``Vr^-1`` so that
-    ``w @ |rows|^2 = ||T^-1 Vr^-1||_F^2`` (1 for a real pole, 1/2 for a pair's two rows). Cached per pattern."""
+    pair's two columns and ``T^-1 = [[1, -i], [1, i]] / 2`` (cached per pattern of pairs)."""
     key = (wi > 0).tobytes()
     cached = _PAIR_TRANSFORMS.get(key)
     if cached is None:
         n = wi.size
         T = np.eye(n, dtype=complex)
         T_inv = np.eye(n, dtype=complex)
-        weight = np.ones(n)
         for j in np.flatnonzero(wi > 0):
             T[j:j + 2, j:j + 2] = [[1.0, 1.0], [1j, -1j]]
             T_inv[j:j + 2, j:j + 2] = [[0.5, -0.5j], [0.5, 0.5j]]
-            weight[j:j + 2] = 0.5
         if len(_PAIR_TRANSFORMS) >= 64:
             _PAIR_TRANSFORMS.clear()
-        cached = _PAIR_TRANSFORMS[key] = (T, T_inv, weight)
+        cached = _PAIR_TRANSFORMS[key] = (T, T_inv)
     return cached
 
 
