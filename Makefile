@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 BUILD_FLAGS := -W -n --keep-going
 
-.PHONY: help install book test unit notebooks book-strict browser browser-pages browser-lab lab bench clean exercises exercise-sheets pdf book-then-browser
+.PHONY: help install book test unit notebooks book-strict browser browser-pages browser-lab lab bench clean exercises exercise-sheets pdf unit-then-sheets
 
 help:
 	@echo "make book    build the book into _build/html (creates $(VENV) when missing)"
@@ -80,15 +80,16 @@ pdf: $(STAMP)
 	$(BIN)/python book/_ext/print_pdf.py _build/singlehtml/book/intro.html _build/pdf/book.pdf
 	mkdir -p _build/html && cp _build/pdf/book.pdf _build/html/book.pdf
 
-# Phase 1: the unit tests beside nbval on every chapter (two workers). Phase 2: the strict book build, which
-# renders the chapters nbval just ran (each chapter is executed once per `make test`), then the browser
-# checks on it, beside the exercise sheets (which need no book).
+# Phase 1: nbval on every chapter (two workers) and, beside it, the unit tests then the exercise sheets (which
+# need no book). Phase 2: the strict book build, which renders the chapters nbval just ran (so each chapter is
+# executed once per `make test`), then the browser checks on it (pages and JupyterLab side by side).
 test: $(STAMP)
-	$(MAKE) --no-print-directory -j2 unit notebooks
-	$(MAKE) --no-print-directory -j3 book-then-browser exercise-sheets
-
-book-then-browser: book-strict
+	$(MAKE) --no-print-directory -j2 unit-then-sheets notebooks
+	$(MAKE) --no-print-directory book-strict
 	$(MAKE) --no-print-directory browser
+
+unit-then-sheets: unit
+	$(MAKE) --no-print-directory exercise-sheets
 
 lab: $(STAMP)
 	$(BIN)/jupyter lab chapters $(if $(filter 0,$(shell id -u)),--allow-root,)

@@ -61,7 +61,10 @@ class _Server:
             args.append("--allow-root")  # as `make lab` does when run as root (CI, containers)
         env = dict(os.environ, JUPYTER_CONFIG_DIR=str(self.folder / "config"),
                    JUPYTER_RUNTIME_DIR=str(self.folder / "runtime"),
-                   JUPYTERLAB_WORKSPACES_DIR=str(self.folder / "workspaces"))
+                   JUPYTERLAB_WORKSPACES_DIR=str(self.folder / "workspaces"),
+                   # this test moves the kernel explorer; the static explorer's frames are the book's (the page
+                   # checks move them), so the chapter's run here renders only its first frame
+                   SUSPENSION_LIB_EXPLORER_FRAMES="initial")
         self.log_path = self.folder / "lab.log"
         self.log = open(self.log_path, "w")
         self.process = subprocess.Popen(args, stdout=self.log, stderr=subprocess.STDOUT, env=env, cwd=work)
