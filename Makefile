@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 BUILD_FLAGS := -W -n --keep-going
 
-.PHONY: help install book test unit notebooks book-strict browser browser-pages browser-lab lab bench clean exercises exercise-sheets pdf book-then-browser
+.PHONY: help install book test unit notebooks book-strict browser browser-pages browser-lab lab bench clean exercises exercise-sheets pdf
 
 help:
 	@echo "make book    build the book into _build/html (creates $(VENV) when missing)"
@@ -81,14 +81,13 @@ pdf: $(STAMP)
 	mkdir -p _build/html && cp _build/pdf/book.pdf _build/html/book.pdf
 
 # Phase 1: the unit tests beside nbval on every chapter (two workers). Phase 2: the strict book build, which
-# renders the chapters nbval just ran (so each chapter is executed once per `make test`), then the browser
-# checks on it (pages and JupyterLab side by side), beside the exercise sheets (which need no book).
-# (Running the sheets in phase 1 instead made that phase 50 % slower here: 9.0 against 7.0 minutes in all.)
+# renders the chapters nbval just ran (so each chapter is executed once per `make test`), beside the exercise
+# sheets (which need no book). Phase 3: the browser checks on the built book (pages and JupyterLab side by
+# side), with nothing else running: beside Chromium, every other job here ran 2-3 times slower than alone.
+# (Running the sheets in phase 1 instead made that phase 50 % slower: 9.0 against 7.0 minutes in all.)
 test: $(STAMP)
 	$(MAKE) --no-print-directory -j2 unit notebooks
-	$(MAKE) --no-print-directory -j3 book-then-browser exercise-sheets
-
-book-then-browser: book-strict
+	$(MAKE) --no-print-directory -j2 book-strict exercise-sheets
 	$(MAKE) --no-print-directory browser
 
 lab: $(STAMP)
