@@ -148,7 +148,6 @@ class Explorer:
         if not isinstance(dpi, int) or dpi <= 0:
             raise ValueError(f"dpi must be a positive integer, got {dpi!r}")
         self.dpi = dpi
-        self._frames = None
         self._rendered = {}
 
     # ------------------------------------------------------------------ helpers
@@ -184,10 +183,8 @@ class Explorer:
         return png
 
     def frames(self) -> list[tuple[dict, bytes]]:
-        """``(values, png)`` for every combination (computed once, then kept)."""
-        if self._frames is None:
-            self._frames = [(values, self._frame(values)) for values in self.combinations()]
-        return self._frames
+        """``(values, png)`` for every combination (each rendered once, then kept)."""
+        return [(values, self._frame(values)) for values in self.combinations()]
 
     def _initial_index(self) -> int:
         index = 0
@@ -198,10 +195,11 @@ class Explorer:
     # ------------------------------------------------------------------ static view
     def static_html(self) -> str:
         """The HTML of the static explorer (sliders, frames and the script that switches them)."""
-        only_initial = _frames_mode() == "initial" and self._frames is None
+        combinations = self.combinations()
+        only_initial = _frames_mode() == "initial" and len(self._rendered) < len(combinations)
         start = self._initial_index()
         if only_initial:
-            values = self.combinations()[start]
+            values = combinations[start]
             frames = {start: (values, self._frame(values))}
         else:
             frames = dict(enumerate(self.frames()))

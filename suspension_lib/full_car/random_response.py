@@ -92,6 +92,7 @@ def _augmented(car, gain, speed_kmh, road, closed_loop):
     """:func:`augmented_system` and the road part it was built from (cached per road, speed and geometry)."""
     A, _, R0, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
     A0, L0, _, _ = _templates(car, part)
+    A0 = A0.copy()
     A0[:14, :14] = A
     return AugmentedRoadSystem(A0, L0, R0[:11], R0[11:15], R0[15:], part.intensity, part.delay, R0), part
 
@@ -107,13 +108,14 @@ def _loop_and_rows(car, gain, speed_kmh, road, closed_loop):
     road = variant_road(car, road)
     p = car.params
     part = _road_part(road, speed, p.front_track, p.rear_track, p.wheelbase)
-    _, _, R0, E = _templates(car, part, rows_only=True)
+    _, _, R0, E = _templates(car, part)
+    R0 = R0.copy()
     if closed_loop is None:
         G = _ZERO_GAIN if gain is None else gain
         A, R0[:11, :14] = loop_matrices(car, G)     # which checks the gain (real, finite, (4, 14))
         G = np.asarray(G, dtype=float)
     else:
-        G = np.zeros((4, 14)) if gain is None else finite_array("gain", gain, (4, 14))
+        G = _ZERO_GAIN if gain is None else finite_array("gain", gain, (4, 14))
         A = finite_array("closed_loop", closed_loop, (14, 14))
         Ccl = np.array(car.C, dtype=float)
         driver = np.array([1.0, -p.driver_x, p.driver_y])
@@ -128,11 +130,10 @@ _ZERO_GAIN = np.zeros((4, 14))
 _ZERO_GAIN.setflags(write=False)
 
 
-def _templates(car: FullCar, part: "_RoadPart", rows_only: bool = False):
-    """Fresh copies of the augmented matrices ``A0`` and ``R0 = [C0; U0; V0]`` with every block that does not
-    depend on the loop filled in (road filter, road-to-vehicle coupling ``E``, stroke velocities), the noise
-    input ``L0`` and ``E`` itself (both read-only); kept for the last few cars and roads. ``rows_only``: ``A0``
-    is not copied (None)."""
+def _templates(car: FullCar, part: "_RoadPart"):
+    """The augmented matrices ``A0`` and ``R0 = [C0; U0; V0]`` with every block that does not depend on the
+    loop filled in (road filter, road-to-vehicle coupling ``E``, stroke velocities), the noise input ``L0`` and
+    ``E`` itself; all read-only (a caller copies what it fills in), kept for the last few cars and roads."""
     key = (id(car), id(part))
     entry = _TEMPLATES.get(key)
     if entry is None or entry[0] is not car or entry[1] is not part:
@@ -147,11 +148,12 @@ def _templates(car: FullCar, part: "_RoadPart", rows_only: bool = False):
         R0 = np.zeros((19, 18))
         R0[:11, 14:] = car.F @ part.XF
         R0[15:, 10:14] = modal_shapes(car.params).T
+        for template in (A0, R0):
+            template.setflags(write=False)
         if len(_TEMPLATES) >= 32:
             _TEMPLATES.pop(next(iter(_TEMPLATES)))
         entry = _TEMPLATES[key] = (car, part, A0, L0, R0, E)
-    _, _, A0, L0, R0, E = entry
-    return (None if rows_only else A0.copy()), L0, R0.copy(), E
+    return entry[2:]
 
 
 def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, correlated: bool = True) -> np.ndarray:
@@ -234,7 +236,7 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
         For a speed <= 0, a gain of the wrong shape or non-finite values.
     """
     A, E, R0, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
-    result = _eigen_rms_blocks(A, E, R0, 11, 4, part, part.delay)
+    result = _eigen_rms_blocks(A, E, R0, 11, 4, part)
     if result is not None:
         return result
     system, part = _augmented(car, gain, speed_kmh, road, closed_loop)
@@ -256,11 +258,9 @@ class _RoadPart:
     intensity: float
     delay: float
     Q22: np.ndarray | None = None      # the road block of the noise term, q (Gr Gr' + Phi22 Xr + Xr' Phi22')
-    qXr: np.ndarray | None = None      # q Xr
-    GGt_half: np.ndarray | None = None  # q Gr Gr' / 2
     mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
     mu_max: float = 0.0                # max(mu)
-    noise_blocks: np.ndarray | None = None  # [GGt_half, qXr], (4, 8)
+    noise_blocks: np.ndarray | None = None  # [q Gr Gr' / 2, q Xr], (4, 8): the noise term of the fast path
 
 
 @functools.lru_cache(maxsize=128)
@@ -276,7 +276,7 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     P22 = scipy.linalg.solve_continuous_lyapunov(Ar, -Q22)
     Tr, Zr = scipy.linalg.schur(Ar.T, output="real")
     parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d,
-                      Q22=Q22, qXr=q * Xr, GGt_half=0.5 * q * (Gr @ Gr.T), mu=np.diag(Ar).copy(),
+                      Q22=Q22, mu=np.diag(Ar).copy(),
                       mu_max=float(np.diag(Ar).max()),
                       noise_blocks=np.concatenate([0.5 * q * (Gr @ Gr.T), q * Xr], axis=1))
     if np.count_nonzero(Ar - np.diag(np.diag(Ar))):
@@ -318,13 +318,12 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     """
     A0 = system.A0
     n = A0.shape[0] - 4
-    return _eigen_rms_blocks(A0[:n, :n], A0[:n, n:], system.R0, system.C0.shape[0], system.U0.shape[0], road,
-                             system.delay)
+    return _eigen_rms_blocks(A0[:n, :n], A0[:n, n:], system.R0, system.C0.shape[0], system.U0.shape[0], road)
 
 
-def _eigen_rms_blocks(A, E, R0, k, m, road, delay) -> dict | None:
+def _eigen_rms_blocks(A, E, R0, k, m, road) -> dict | None:
     """:func:`_eigen_rms` from the blocks: the loop ``A`` (n x n), the coupling ``E`` (n x 4) and the rows
-    ``R0`` (k outputs, m forces, m stroke velocities; n + 4 columns)."""
+    ``R0`` (k outputs, m forces, m stroke velocities; n + 4 columns); the delay is the road part's."""
     n = A.shape[0]
     lwork = _GEEV_LWORK.get(n)
     if lwork is None:
@@ -359,10 +358,10 @@ def _eigen_rms_blocks(A, E, R0, k, m, road, delay) -> dict | None:
     Wn = np.empty((n + 4, 4), dtype=complex)                 # V^-1[:, road states], (18, 4)
     np.negative(V1iY, out=Wn[:n])
     Wn[n:] = _EYE4
-    # Qt = Wn (q Gr Gr') Wn^H + D + D^H with D = diag(e^{l d}) Wn qXr Wn^H; the first term is Hermitian, so
-    # Qt = S + S^H with S = (Wn GGt_half + diag(e^{l d}) Wn qXr) Wn^H: one product with Wn^H
-    both = Wn @ road.noise_blocks                           # [Wn GGt_half, Wn qXr], (18, 8)
-    S = (both[:, :4] + np.exp(lam * delay)[:, None] * both[:, 4:]) @ Wn.conj().T
+    # Qt = Wn (q Gr Gr') Wn^H + D + D^H with D = diag(e^{l d}) Wn (q Xr) Wn^H; the first term is Hermitian, so
+    # Qt = S + S^H with S = (Wn q Gr Gr' / 2 + diag(e^{l d}) Wn q Xr) Wn^H: one product with Wn^H
+    both = Wn @ road.noise_blocks                           # [Wn q Gr Gr' / 2, Wn q Xr], (18, 8)
+    S = (both[:, :4] + np.exp(lam * road.delay)[:, None] * both[:, 4:]) @ Wn.conj().T
     # X = -(S + S^H) o C with the Hermitian C_ij = 1 / (l_i + conj(l_j)); for rows r, r X r^H = -(Z + Z^H)
     # with Z = r (S o C) r^H, so S + S^H is never formed: the diagonal is -2 Re Z_ii, the cross terms
     # -(Re Z_ij + Re Z_ji)

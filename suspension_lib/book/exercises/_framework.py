@@ -117,10 +117,10 @@ def get(number: str) -> Exercise:
     from . import load_all, load_chapter
 
     load_chapter(number)                     # only this chapter's checkers (and what they import)
-    if not isinstance(number, str) or number not in _REGISTRY:
-        load_all()
-    if not isinstance(number, str) or number not in _REGISTRY:
-        raise KeyError(f"no exercise {number!r}; known: {', '.join(sorted(_REGISTRY, key=_sort_key))}")
+    if not (isinstance(number, str) and number in _REGISTRY):
+        load_all()                           # a number outside its chapter's module, or none: list them all
+        if not (isinstance(number, str) and number in _REGISTRY):
+            raise KeyError(f"no exercise {number!r}; known: {', '.join(sorted(_REGISTRY, key=_sort_key))}")
     return _REGISTRY[number]
 
 
