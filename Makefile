@@ -6,6 +6,10 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 BUILD_FLAGS := -W -n --keep-going
+# The matrices are small (at most 18 x 18) and two or three processes share two cores: BLAS threads would
+# only contend (a caller's own setting wins).
+export OPENBLAS_NUM_THREADS ?= 1
+export OMP_NUM_THREADS ?= 1
 
 .PHONY: help install book test unit notebooks book-strict browser browser-pages browser-lab lab bench clean exercises exercise-sheets pdf
 
@@ -21,16 +25,21 @@ help:
 # The installer is uv (from PyPI, pinned): it installs the same pinned requirements about 4x faster than
 # pip here (23 s against 87 s on a fresh venv), which is a fifth of `make test`'s budget. Where uv cannot
 # be installed, pip does the same job.
+# Bytecode is compiled at install (uv's --compile-bytecode; pip does it by default), and so is the library's:
+# where PYTHONDONTWRITEBYTECODE is set (this machine sets it) Python never caches what it compiles, so
+# without this every kernel, test process and book build compiled scipy, matplotlib, python-control and
+# Jupyter from source again: `import control, matplotlib.pyplot` took 10.5-11.6 s against 3.4-4.7 s.
 UV_VERSION := 0.13.15
 $(STAMP): requirements.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	if $(BIN)/python -m pip install --quiet uv==$(UV_VERSION); then \
-	  $(BIN)/uv pip install --quiet --python $(BIN)/python -r requirements.txt && \
+	  $(BIN)/uv pip install --quiet --compile-bytecode --python $(BIN)/python -r requirements.txt && \
 	  $(BIN)/uv pip install --quiet --python $(BIN)/python --no-deps -e . ; \
 	else \
 	  $(BIN)/python -m pip install --quiet -r requirements.txt && \
 	  $(BIN)/python -m pip install --quiet --no-deps -e . ; \
 	fi
+	$(BIN)/python -m compileall -q suspension_lib book/_ext tools
 	touch $(STAMP)
 
 install: $(STAMP)
