@@ -44,14 +44,17 @@ $(STAMP): requirements.txt pyproject.toml
 
 install: $(STAMP)
 
-# Each chapter runs once: first two at a time into stamped executed copies (suspension_lib.book.executed),
-# then the book renders those copies (book/_ext/executed_notebooks.py). A chapter whose copy is missing or
-# not current (notebook or library changed since) is executed by the book build itself.
+# Each chapter runs once: two at a time into stamped executed copies (suspension_lib.book.executed), which
+# the book renders (book/_ext/executed_notebooks.py). The book build starts beside the executor: Sphinx
+# starts and reads the other pages meanwhile, and waits for each chapter's copy. A chapter whose copy is
+# missing or not current (its run failed, or the notebook or library changed since) is executed by the book
+# build itself, which shows the error.
 EXECUTED := _build/executed
 book: $(STAMP)
 	rm -rf $(EXECUTED)
-	$(BIN)/python -m suspension_lib.book.executed --jobs 2 --out $(EXECUTED) chapters/*.ipynb
-	SUSPENSION_LIB_EXECUTED_DIR=$(EXECUTED) $(BIN)/jupyter-book build . $(BUILD_FLAGS)
+	$(BIN)/python -m suspension_lib.book.executed --jobs 2 --out $(EXECUTED) chapters/*.ipynb & executor=$$!; \
+	SUSPENSION_LIB_EXECUTED_DIR=$(EXECUTED) SUSPENSION_LIB_EXECUTED_WAIT_S=1800 \
+	  $(BIN)/jupyter-book build . $(BUILD_FLAGS); status=$$?; wait $$executor; exit $$status
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
 unit: $(STAMP)

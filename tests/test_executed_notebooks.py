@@ -85,9 +85,40 @@ def test_execute_notebooks_writes_copies_only_for_notebooks_that_ran(tmp_path):
     assert not (tmp_path / "out" / "book" / "bad.ipynb").exists()
     assert copy["cells"][0]["outputs"][0]["text"] == "book\n"        # run in the notebook's own folder
     assert copy["cells"][1]["outputs"][0]["data"]["text/plain"] == "42"
+    out = tmp_path / "out" / "book"
+    assert "boom" in (out / ("bad.ipynb" + executed.FAILED_SUFFIX)).read_text()   # the failure is marked
+    assert not (out / ("good.ipynb" + executed.FAILED_SUFFIX)).exists()
+    assert (tmp_path / "out" / executed.DONE_MARKER).is_file()                   # and the end of the run
+    assert not list(tmp_path.rglob("*.partial"))
+    assert executed.wait_for_copy(out / "good.ipynb", tmp_path / "out", 0) == "copy"
+    assert executed.wait_for_copy(out / "bad.ipynb", tmp_path / "out", 0) == "failed"
+    assert executed.wait_for_copy(out / "other.ipynb", tmp_path / "out", 0) == "finished"
     merged = executed.merge_outputs(json.loads(good.read_text()), copy)
     assert merged["cells"][1]["outputs"][0]["data"]["text/plain"] == "42"
     with pytest.raises(ValueError, match="jobs"):
         executed.execute_notebooks([good], tmp_path / "out", root=tmp_path, jobs=0)
     with pytest.raises(ValueError, match="ipynb"):
         executed.execute_notebooks([tmp_path / "x.txt"], tmp_path / "out", root=tmp_path)
+
+
+def test_wait_for_copy_sees_a_copy_written_while_it_waits(tmp_path):
+    """The book build started beside the executor waits for a chapter's copy, and gives up at its timeout."""
+    import threading
+    import time
+
+    target = tmp_path / "chapters" / "ch.ipynb"
+    start = time.monotonic()
+    assert executed.wait_for_copy(target, tmp_path, 0.2, poll_s=0.05) == "timeout"
+    assert time.monotonic() - start >= 0.2
+    writer = threading.Timer(0.2, executed._write_atomically, (target, "{}"))
+    writer.start()
+    try:
+        assert executed.wait_for_copy(target, tmp_path, 10, poll_s=0.05) == "copy"
+    finally:
+        writer.join()
+    assert target.read_text() == "{}"
+    for bad in (-1, float("nan"), "5"):
+        with pytest.raises(ValueError, match="timeout_s"):
+            executed.wait_for_copy(target, tmp_path, bad)
+    with pytest.raises(ValueError, match="poll_s"):
+        executed.wait_for_copy(target, tmp_path, 1, poll_s=0)

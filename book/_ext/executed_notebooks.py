@@ -8,6 +8,10 @@ copy is used only if its stamp matches the notebook and the library as they are 
 (:func:`~suspension_lib.book.executed.merge_outputs`); any other notebook is executed by MyST-NB as usual
 (``execute_notebooks: force``), so a stale output can never reach the page. The page's download button
 still serves the committed notebook (Sphinx copies the source file, not the text read).
+
+``make book`` starts this build beside the executor (``SUSPENSION_LIB_EXECUTED_WAIT_S`` set): Sphinx starts
+and reads the other pages meanwhile, and each chapter waits for its copy
+(:func:`~suspension_lib.book.executed.wait_for_copy`) instead of being executed a second time.
 """
 import json
 import os
@@ -28,6 +32,11 @@ def _use_executed_copy(app, docname, source):
     if path.suffix != ".ipynb":
         return
     copy_path = Path(app.srcdir, folder, path.relative_to(app.srcdir))
+    wait_s = os.environ.get(executed.WAIT_ENV)
+    if wait_s and not copy_path.is_file():
+        # `make book` runs the executor beside this build: wait for the chapter it is still running
+        state = executed.wait_for_copy(copy_path, Path(app.srcdir, folder), float(wait_s))
+        logger.info(f"[executed] {docname}: waited for the executor ({state})")
     if not copy_path.is_file():
         logger.info(f"[executed] {docname}: no executed copy, MyST-NB executes it")
         return

@@ -30,6 +30,13 @@ EXECUTED_DIR_ENV = "SUSPENSION_LIB_EXECUTED_DIR"
 STAMP_KEY = "suspension_lib_executed"
 #: Seconds a cell may run (the book's ``execute.timeout`` in ``_config.yml``).
 CELL_TIMEOUT_S = 120
+#: Environment variable: seconds the book build may wait for a copy that :func:`execute_notebooks` is still
+#: writing (``make book`` starts the build beside the executor; unset, the build waits for nothing).
+WAIT_ENV = "SUSPENSION_LIB_EXECUTED_WAIT_S"
+#: Written into the folder of copies when :func:`execute_notebooks` has finished, whatever happened.
+DONE_MARKER = ".done"
+#: Suffix of the marker written beside a copy's path when its notebook failed (it holds the error).
+FAILED_SUFFIX = ".failed"
 
 _PACKAGE_ROOT = Path(__file__).resolve().parents[1]
 
@@ -201,16 +208,76 @@ def _execute_one(job: tuple[str, str, str, int]) -> tuple[str, str | None]:
     outputs = [cell.outputs for cell in notebook.cells if cell.cell_type == "code"]
     done = executed_copy(json.loads(nbformat.writes(source)),
                          [json.loads(json.dumps(out)) for out in outputs], fingerprint)
-    Path(out_path).parent.mkdir(parents=True, exist_ok=True)
-    Path(out_path).write_text(json.dumps(done, ensure_ascii=False), encoding="utf-8")
+    _write_atomically(Path(out_path), json.dumps(done, ensure_ascii=False))
     return path, None
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` so that a reader waiting for the file never sees it half written."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text, encoding="utf-8")
+    partial.replace(path)
+
+
+def _execute_and_mark(job: tuple[str, str, str, int]) -> tuple[str, str | None]:
+    path, error = _execute_one(job)
+    if error is not None:
+        _write_atomically(Path(job[1] + FAILED_SUFFIX), error)
+    return path, error
+
+
+def wait_for_copy(copy_path, out_dir, timeout_s: float, poll_s: float = 0.5) -> str:
+    """Wait until :func:`execute_notebooks` has written ``copy_path``, marked it failed, or finished.
+
+    Parameters
+    ----------
+    copy_path : path
+        Where the executed copy will be.
+    out_dir : path
+        The folder of copies given to :func:`execute_notebooks` (where it writes ``.done`` at the end).
+    timeout_s : float
+        Longest wait (s), >= 0.
+    poll_s : float
+        Time between looks (s), > 0.
+
+    Returns
+    -------
+    str
+        ``"copy"`` (the copy is there), ``"failed"`` (its notebook failed), ``"finished"`` (the executor
+        finished without writing it) or ``"timeout"``.
+    """
+    import math
+    import time
+
+    if not (isinstance(timeout_s, (int, float)) and math.isfinite(timeout_s) and timeout_s >= 0):
+        raise ValueError(f"timeout_s must be a finite number >= 0, got {timeout_s!r}")
+    if not (isinstance(poll_s, (int, float)) and math.isfinite(poll_s) and poll_s > 0):
+        raise ValueError(f"poll_s must be a finite number > 0, got {poll_s!r}")
+    copy_path = Path(copy_path)
+    failed = copy_path.with_name(copy_path.name + FAILED_SUFFIX)
+    done = Path(out_dir)
+    deadline = time.monotonic() + timeout_s
+    while True:
+        if copy_path.is_file():
+            return "copy"
+        if failed.is_file():
+            return "failed"
+        if (done / DONE_MARKER).is_file():
+            return "copy" if copy_path.is_file() else "finished"
+        if time.monotonic() >= deadline:
+            return "timeout"
+        time.sleep(poll_s)
 
 
 def execute_notebooks(paths, out_dir, root=".", jobs: int = 2, timeout_s: int = CELL_TIMEOUT_S) -> dict:
     """Execute notebooks, ``jobs`` at a time, and write their executed copies under ``out_dir``.
 
     Each notebook runs in a fresh kernel in its own folder (as the book build runs it). A notebook that
-    fails gets no copy: the book build then executes it itself and shows the error.
+    fails gets no copy but a marker beside its path (``<copy>.failed``, holding the error): the book build
+    then executes it itself and shows the error. A copy appears at once, complete (written to a temporary
+    name, then renamed), and ``out_dir/.done`` marks the end of the run, so that a book build started beside
+    the executor can wait for each copy (:func:`wait_for_copy`).
 
     Parameters
     ----------
@@ -240,8 +307,13 @@ def execute_notebooks(paths, out_dir, root=".", jobs: int = 2, timeout_s: int = 
         if path.suffix != ".ipynb" or not path.is_file():
             raise ValueError(f"paths must be existing .ipynb files, got {str(path)!r}")
         work.append((str(path), str(Path(out_dir).resolve() / path.relative_to(root)), fingerprint, timeout_s))
-    with ProcessPoolExecutor(max_workers=min(jobs, max(len(work), 1))) as pool:
-        return dict(pool.map(_execute_one, work))
+    out_dir = Path(out_dir).resolve()
+    (out_dir / DONE_MARKER).unlink(missing_ok=True)
+    try:
+        with ProcessPoolExecutor(max_workers=min(jobs, max(len(work), 1))) as pool:
+            return dict(pool.map(_execute_and_mark, work))
+    finally:
+        _write_atomically(out_dir / DONE_MARKER, "")
 
 
 def main(argv=None) -> int:
