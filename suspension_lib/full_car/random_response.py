@@ -18,6 +18,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
@@ -27,7 +28,7 @@ from ..validation import InputTypeError, finite_array, positive_finite
 from ..lti.system import UnstableSystemError
 from ..lti.covariance import solve_lyapunov
 from ..lti.schur import real_schur
-from .model import OUTPUT_NAMES, FullCar, loop_matrices, modal_shapes
+from .model import OUTPUT_NAMES, FullCar, modal_shapes
 from ..road import RillRoad
 
 HP = 745.7  # W per horsepower, for display
@@ -90,39 +91,49 @@ def augmented_system(car: FullCar, gain=None, speed_kmh: float = 80.0, road: Ril
 
 def _augmented(car, gain, speed_kmh, road, closed_loop):
     """:func:`augmented_system` and the road part it was built from (cached per road, speed and geometry)."""
-    A, _, R0, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
-    A0, L0, _, _ = _templates(car, part)
-    A0 = A0.copy()
+    A, _, R0_vehicle, R0_road, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
+    templates = _templates(car, part)
+    A0 = templates.A0.copy()
     A0[:14, :14] = A
-    return AugmentedRoadSystem(A0, L0, R0[:11], R0[11:15], R0[15:], part.intensity, part.delay, R0), part
+    R0 = np.concatenate((R0_vehicle, R0_road), axis=1)
+    return AugmentedRoadSystem(A0, templates.L0, R0[:11], R0[11:15], R0[15:], part.intensity, part.delay, R0), part
 
 
 def _loop_and_rows(car, gain, speed_kmh, road, closed_loop):
-    """The vehicle's closed-loop matrix ``A`` (14 x 14), its coupling ``E`` to the road states (14 x 4,
-    read-only), the rows ``R0 = [C0; U0; V0]`` (19 x 18) of the
-    augmented outputs, forces and stroke velocities, and the road part: what :func:`rms_response` needs,
-    without assembling the 18 x 18 augmented matrix."""
+    """The vehicle's closed-loop matrix ``A`` (14 x 14), its coupling ``E`` to the road states (14 x 4), the
+    rows ``R0 = [C0; U0; V0]`` (19 x 18) of the augmented outputs, forces and stroke velocities as their
+    vehicle and road columns (19 x 14 and 19 x 4), and the road part: what :func:`rms_response` needs,
+    without assembling the 18 x 18 augmented matrix. ``E`` and the road columns are read-only, and so are
+    ``A`` and the vehicle columns of the passive car (views of the templates)."""
     if not isinstance(car, FullCar):
         raise InputTypeError(f"car must be a FullCar, got {type(car).__name__}")
     speed = positive_finite("speed_kmh", speed_kmh) / 3.6
     road = variant_road(car, road)
     p = car.params
     part = _road_part(road, speed, p.front_track, p.rear_track, p.wheelbase)
-    _, _, R0, E = _templates(car, part)
-    R0 = R0.copy()
+    templates = _templates(car, part)
     if closed_loop is None:
-        G = _ZERO_GAIN if gain is None else gain
-        A, R0[:11, :14] = loop_matrices(car, G)     # which checks the gain (real, finite, (4, 14))
-        G = np.asarray(G, dtype=float)
-    else:
-        G = _ZERO_GAIN if gain is None else finite_array("gain", gain, (4, 14))
-        A = finite_array("closed_loop", closed_loop, (14, 14))
-        Ccl = np.array(car.C, dtype=float)
-        driver = np.array([1.0, -p.driver_x, p.driver_y])
-        Ccl[0] = driver @ A[7:10]
-        R0[:11, :14] = Ccl
-    np.negative(G, out=R0[11:15, :14])
-    return A, E, R0, part
+        # [A - B G; C - D G; -G; V0] in one product; finite_array checks the gain (real, finite, (4, 14))
+        loop = templates.loop_rows if gain is None else \
+            templates.loop_rows - np.dot(templates.loop_inputs, finite_array("gain", gain, (4, 14)))
+        return loop[:14], templates.E, loop[14:], templates.R0_road, part
+    G = _ZERO_GAIN if gain is None else finite_array("gain", gain, (4, 14))
+    A = finite_array("closed_loop", closed_loop, (14, 14))
+    rows = templates.loop_rows[14:].copy()
+    rows[0] = np.array([1.0, -p.driver_x, p.driver_y]) @ A[7:10]   # the driver's acceleration from A's rows
+    np.negative(G, out=rows[11:15])
+    return A, templates.E, rows, templates.R0_road, part
+
+
+class _Templates(NamedTuple):
+    """What :func:`_templates` keeps per car and road part (all read-only)."""
+
+    A0: np.ndarray           # (18, 18) augmented matrix without the loop: road filter and coupling E
+    L0: np.ndarray           # (18, 4) noise input
+    E: np.ndarray            # (14, 4) road-to-vehicle coupling L XF
+    R0_road: np.ndarray      # (19, 4) road columns of R0 = [C0; U0; V0]: F XF in the outputs' rows
+    loop_rows: np.ndarray    # (33, 14) [A; C; 0; V0's vehicle columns]
+    loop_inputs: np.ndarray  # (33, 4) [B; D; I; 0]: loop_rows - loop_inputs G = [A - B G; C - D G; -G; V0]
 
 
 _TEMPLATES: dict = {}
@@ -130,30 +141,32 @@ _ZERO_GAIN = np.zeros((4, 14))
 _ZERO_GAIN.setflags(write=False)
 
 
-def _templates(car: FullCar, part: "_RoadPart"):
-    """The augmented matrices ``A0`` and ``R0 = [C0; U0; V0]`` with every block that does not depend on the
-    loop filled in (road filter, road-to-vehicle coupling ``E``, stroke velocities), the noise input ``L0`` and
-    ``E`` itself; all read-only (a caller copies what it fills in), kept for the last few cars and roads."""
+def _templates(car: FullCar, part: "_RoadPart") -> _Templates:
+    """The :class:`_Templates` of a car and road part: every block of the augmented matrices that does not
+    depend on the loop; read-only (a caller copies what it fills in), kept for the last few cars and roads."""
     key = (id(car), id(part))
     entry = _TEMPLATES.get(key)
     if entry is None or entry[0] is not car or entry[1] is not part:
-        A0 = np.zeros((18, 18))
         E = car.L @ part.XF
-        E.setflags(write=False)
+        A0 = np.zeros((18, 18))
         A0[:14, 14:] = E
         A0[14:, 14:] = part.Ar
         L0 = np.zeros((18, 4))
         L0[14:] = part.Gr
-        L0.setflags(write=False)
-        R0 = np.zeros((19, 18))
-        R0[:11, 14:] = car.F @ part.XF
-        R0[15:, 10:14] = modal_shapes(car.params).T
-        for template in (A0, R0):
+        R0_road = np.zeros((19, 4))
+        R0_road[:11] = car.F @ part.XF
+        loop_rows = np.zeros((33, 14))
+        loop_rows[:14], loop_rows[14:25] = car.A, car.C
+        loop_rows[29:, 10:14] = modal_shapes(car.params).T
+        loop_inputs = np.zeros((33, 4))
+        loop_inputs[:14], loop_inputs[14:25], loop_inputs[25:29] = car.B, car.D, np.eye(4)
+        templates = _Templates(A0, L0, E, R0_road, loop_rows, loop_inputs)
+        for template in templates:
             template.setflags(write=False)
         if len(_TEMPLATES) >= 32:
             _TEMPLATES.pop(next(iter(_TEMPLATES)))
-        entry = _TEMPLATES[key] = (car, part, A0, L0, R0, E)
-    return entry[2:]
+        entry = _TEMPLATES[key] = (car, part, templates)
+    return entry[2]
 
 
 def delayed_covariance(system: AugmentedRoadSystem, *, delay: bool = True, correlated: bool = True) -> np.ndarray:
@@ -235,8 +248,8 @@ def rms_response(car: FullCar, gain=None, speed_kmh: float = 80.0, road: RillRoa
     ValueError
         For a speed <= 0, a gain of the wrong shape or non-finite values.
     """
-    A, E, R0, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
-    result = _eigen_rms_blocks(A, E, R0, 11, 4, part)
+    A, E, R0_vehicle, R0_road, part = _loop_and_rows(car, gain, speed_kmh, road, closed_loop)
+    result = _eigen_rms_blocks(A, E, R0_vehicle, R0_road, 11, 4, part)
     if result is not None:
         return result
     system, part = _augmented(car, gain, speed_kmh, road, closed_loop)
@@ -260,7 +273,9 @@ class _RoadPart:
     Q22: np.ndarray | None = None      # the road block of the noise term, q (Gr Gr' + Phi22 Xr + Xr' Phi22')
     mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
     mu_max: float = 0.0                # max(mu)
-    noise_blocks: np.ndarray | None = None  # [q Gr Gr' / 2, q Xr], (4, 8): the noise term of the fast path
+    mu_pairs_negated: np.ndarray | None = None  # each pole twice (as the fast path's columns), then -mu
+    noise_columns: np.ndarray | None = None  # -q [Gr Gr' / 2, Xr'], (4, 8): the noise term of the fast path
+    delay_column: np.ndarray | None = None   # [[0], [d]]: the exponents 0 and l d from one product
 
 
 @functools.lru_cache(maxsize=128)
@@ -278,7 +293,9 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d,
                       Q22=Q22, mu=np.diag(Ar).copy(),
                       mu_max=float(np.diag(Ar).max()),
-                      noise_blocks=np.concatenate([0.5 * q * (Gr @ Gr.T), q * Xr], axis=1))
+                      mu_pairs_negated=np.concatenate((np.repeat(np.diag(Ar), 2), -np.diag(Ar))),
+                      noise_columns=-q * np.concatenate([0.5 * (Gr @ Gr.T), Xr.T], axis=1),
+                      delay_column=np.array([[0.0], [d]]))
     if np.count_nonzero(Ar - np.diag(np.diag(Ar))):
         raise ValueError("the road filter Ar must be diagonal (each road state a first-order filter)")
     for value in vars(parts).values():
@@ -298,42 +315,50 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
     """:func:`summarise` of the covariance of eq. 3.29, computed in the eigenbasis of ``A0`` (the fast path of
     :func:`rms_response`), or None where that basis is ill conditioned.
 
-    With ``A0 = V diag(l) V^-1`` the delay exponential is ``Phi = V diag(e^{l d}) V^-1`` and the covariance is
-    ``P = V X V^H`` with ``X_ij = -(V^-1 Q V^-H)_ij / (l_i + conj(l_j))``. The rms of a row ``r`` of the outputs
-    is then ``sqrt((r V) X (r V)^H)``, so ``P`` itself is never formed: one eigendecomposition replaces the
-    matrix exponential and the Lyapunov solve. Two structures make it cheap:
+    With ``A0 = V diag(l) V^-1`` the delay exponential is ``Phi = V diag(e^{l d}) V^-1`` and, ``A0`` being
+    diagonal in the basis ``V`` (and ``A0'`` in ``V^-T``), the covariance is ``P = V X V'`` with
+    ``X_ij = -(V^-1 Q V^-T)_ij / (l_i + l_j)``. The covariance of two rows ``r, s`` of the outputs is then
+    ``(r V) X (s V)'``, so ``P`` itself is never formed: one eigendecomposition replaces the matrix exponential
+    and the Lyapunov solve. Three structures make it cheap:
 
     - ``A0 = [[A, E], [0, Ar]]`` is block triangular and the road filter ``Ar = diag(m)`` is diagonal, so
       ``V = [[V1, Y], [0, I]]`` with ``A = V1 diag(l1) V1^-1`` (a 14 x 14 eigenproblem, LAPACK dgeev) and the
       road columns ``Y[:, j] = (m_j I - A)^-1 E[:, j]``; ``V^-1 = [[V1^-1, -V1^-1 Y], [0, I]]``.
     - The noise enters through the road states only: with ``Wn = V^-1[:, road]`` and
-      ``V^-1 Phi = diag(e^{l d}) V^-1``, ``V^-1 Q V^-H = Wn (q Gr Gr') Wn^H + D + D^H``,
-      ``D = diag(e^{l d}) Wn (q Xr) Wn^H``, without forming ``Phi``.
+      ``V^-1 Phi = diag(e^{l d}) V^-1``, ``V^-1 Q V^-T = K + K'``, ``K = (Wn N0 / 2 + diag(e^{l d}) Wn Nx) Wn'``
+      (``N0 = q Gr Gr'``, ``Nx = q Xr``), without forming ``Phi``; ``X = W / 2 + W' / 2`` with
+      ``W_ij = -2 K_ij / (l_i + l_j)``, so the output covariance is the symmetric part of ``(R0 V) W (R0 V)'``.
+    - ``A`` is real: the modes come in conjugate pairs (a real mode pairs with itself, see
+      :class:`_SlotLayout`), and so do their columns of ``V``, rows of ``V^-1`` and entries of ``W``, so the
+      terms of the pair's other member are the conjugates of its kept member's: the real part of the sum
+      over all modes ``i`` is twice that over one member of each pair.
 
-    ``V1^-1`` comes from the inverse of LAPACK's real eigenvector matrix (a complex pair's columns hold its real
-    and imaginary parts). The result is trusted when ``V`` is well conditioned (a bound on its condition number
-    below 1e6: the rounding errors of the change of basis then stay below about ``1e6 eps``, some 1e-10
-    relative); otherwise None, and :func:`rms_response` takes the Schur-based route
+    ``V1`` and ``V1^-1`` come from LAPACK's real eigenvector matrix ``Vr`` (a complex pair's columns hold its
+    real and imaginary parts) and its inverse. The result is trusted when ``V`` is well conditioned (a bound on
+    its condition number below 1e6: the rounding errors of the change of basis then stay below about
+    ``1e6 eps``, some 1e-10 relative); otherwise None, and :func:`rms_response` takes the Schur-based route
     (:func:`_structured_covariance`).
     """
     A0 = system.A0
     n = A0.shape[0] - 4
-    return _eigen_rms_blocks(A0[:n, :n], A0[:n, n:], system.R0, system.C0.shape[0], system.U0.shape[0], road)
+    return _eigen_rms_blocks(A0[:n, :n], A0[:n, n:], system.R0[:, :n], system.R0[:, n:], system.C0.shape[0],
+                             system.U0.shape[0], road)
 
 
-def _eigen_rms_blocks(A, E, R0, k, m, road) -> dict | None:
+def _eigen_rms_blocks(A, E, R0_vehicle, R0_road, k, m, road) -> dict | None:
     """:func:`_eigen_rms` from the blocks: the loop ``A`` (n x n), the coupling ``E`` (n x 4) and the rows
-    ``R0`` (k outputs, m forces, m stroke velocities; n + 4 columns); the delay is the road part's."""
-    n = A.shape[0]
-    lwork = _GEEV_LWORK.get(n)
+    ``R0`` (k outputs, m forces, m stroke velocities) as their vehicle (n) and road (4) columns; the delay is
+    the road part's."""
+    n, r = A.shape[0], road.mu.size
+    lwork = _LWORK.get(n)
     if lwork is None:
-        lwork = _GEEV_LWORK[n] = (max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n),
-                                  max(int(dgetri_lwork(n)[0]), n))
+        lwork = _LWORK[n] = (max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n),
+                             max(int(dgetri_lwork(n)[0]), n))
     # a Fortran-ordered copy (LAPACK's layout) may be overwritten; f2py's own conversion of the slice is slower
     wr, wi, _, vr, info = dgeev(np.array(A, order="F"), compute_vl=0, compute_vr=1, lwork=lwork[0], overwrite_a=1)
     if info != 0:
         return None
-    worst = wr.max()
+    worst = max(wr.tolist())
     if not (worst < 0 and road.mu_max < 0):
         worst = max(worst, road.mu_max)
         raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
@@ -344,66 +369,142 @@ def _eigen_rms_blocks(A, E, R0, k, m, road) -> dict | None:
     vr_inv, info = dgetri(lu, piv, lwork=lwork[1], overwrite_lu=1)
     if info != 0:
         return None
-    T, T_inv = _pair_transforms(wi)
-    lam = np.concatenate((wr + 1j * wi, road.mu))
-    lam1 = lam[:n]
-    # the road columns in A's eigenbasis: V1^-1 Y = [(V1^-1 E)_ij / (m_j - l_i)] (no solve needed)
-    V1iY = (T_inv @ (vr_inv @ E)) / (road.mu - lam1[:, None])
+    layout = _slot_layout(wi)
+    vehicle = 2 * layout.size
+    # The columns of the basis in slot pairs: a complex pair's member with Im l > 0 (eigenvector x + i y) then the
+    # kept one, l with Im l < 0 (eigenvector x - i y, row (u + i v) / 2 of V1^-1, u and v the pair's rows of
+    # Vr^-1); then each road pole twice. A complex view of the (re, im) layout reads x + i y and u + i v.
+    plus_rows = layout.interleave(np.dot(R0_vehicle, vr)).view(complex)      # R0 (x + i y), (19, h)
+    inverse_E = layout.interleave(np.dot(E.T, vr_inv.T)).view(complex)       # ((u + i v) E)', (4, h)
+    # the eigenvalues of the columns, then the road poles negated: one sum gives the denominators l_i + l_j of W
+    # (i kept) and l_i - m_j of V1^-1 Y
+    lam = np.concatenate((layout.eigenvalues(wr + 1j * wi), road.mu_pairs_negated))
+    columns = lam.size - r
+    kept = lam[1:columns:2]
+    denominators = kept[:, None] + lam                                          # (kept, all + 4)
+    # Both members of a slot pair hold half of the mode's row of V^-1 (the two halves of a real mode add up to
+    # it), so twice that row is stored: Wn2 = 2 V^-1[:, road] per column, (u + i v) E / (l - m_j) for the kept
+    # member of a complex pair (V1^-1 Y needs no solve), the identity for the road poles (in the template).
+    # Wn2 and R0 V share one array, so that one conjugation completes the other members of both.
+    basis = _basis_template(r, R0_vehicle.shape[0], vehicle).copy()
+    Wn2, rows = basis[:r], basis[r:]
+    np.divide(inverse_E, denominators[:layout.size, columns:].T, out=Wn2[:, 1:vehicle:2])
+    np.conjugate(plus_rows, out=rows[:, 1:vehicle:2])
+    # the road poles' eigenvectors [Y; I] are real: R0 [Y; I] = R0_road + R0_vehicle Y with
+    # Y = V1 (V1^-1 Y) = -Re(V1 Wn2) over the kept modes
+    np.subtract(R0_road, np.dot(rows[:, 1:vehicle:2], Wn2[:, 1:vehicle:2].T).real, out=rows[:, vehicle + 1::2])
+    np.conjugate(basis[:, 1::2], out=basis[:, ::2])
     # LAPACK normalises each eigenvector of A to unit length, so ||V1||_F^2 <= 2 n and ||Y||_F^2 <= 2 n ||V1^-1 Y||_F^2:
     # ||V||_F^2 <= 2 n (1 + ||V1^-1 Y||_F^2) + 4 and ||V^-1||_F^2 = ||V1^-1||_F^2 + ||V1^-1 Y||_F^2 + 4, where
-    # ||V1^-1||_F^2 = ||T^-1 Vr^-1||_F^2 <= ||Vr^-1||_F^2 (T^-1 weighs the squared rows of Vr^-1 by 1 or 1/2)
-    z2 = _fro2(V1iY)
-    if not (2 * n * (1 + z2) + 4) * (_fro2(vr_inv) + z2 + 4) < 1e12:
+    # ||V1^-1||_F^2 = ||T^-1 Vr^-1||_F^2 <= ||Vr^-1||_F^2 (T^-1 weighs the squared rows of Vr^-1 by 1 or 1/2) and
+    # ||V1^-1 Y||_F^2 + 4 = ||V^-1[:, road]||_F^2 <= ||Wn2||_F^2 / 2 (equal without complex pairs, 2 x as large
+    # for a pair's terms)
+    wn2 = _fro2(Wn2) / 2
+    if not (2 * n * (wn2 - 3) + 4) * (_fro2(vr_inv.T) + wn2) < 1e12:
         return None
-    Wn = np.empty((n + 4, 4), dtype=complex)                 # V^-1[:, road states], (18, 4)
-    np.negative(V1iY, out=Wn[:n])
-    Wn[n:] = _EYE4
-    # Qt = Wn (q Gr Gr') Wn^H + D + D^H with D = diag(e^{l d}) Wn (q Xr) Wn^H; the first term is Hermitian, so
-    # Qt = S + S^H with S = (Wn q Gr Gr' / 2 + diag(e^{l d}) Wn q Xr) Wn^H: one product with Wn^H
-    both = Wn @ road.noise_blocks                           # [Wn q Gr Gr' / 2, Wn q Xr], (18, 8)
-    S = (both[:, :4] + np.exp(lam * road.delay)[:, None] * both[:, 4:]) @ Wn.conj().T
-    # X = -(S + S^H) o C with the Hermitian C_ij = 1 / (l_i + conj(l_j)); for rows r, r X r^H = -(Z + Z^H)
-    # with Z = r (S o C) r^H, so S + S^H is never formed: the diagonal is -2 Re Z_ii, the cross terms
-    # -(Re Z_ij + Re Z_ji)
-    S /= np.add.outer(lam, lam.conj())
-    rows = np.empty((R0.shape[0], n + 4), dtype=complex)  # (19, 18): outputs, forces, strokes in the eigenbasis
-    np.matmul(R0[:, :n] @ vr, T, out=rows[:, :n])           # rows @ [V1; 0]
-    np.matmul(rows[:, :n], V1iY, out=rows[:, n:])
-    rows[:, n:] += R0[:, n:]
-    Z = (rows @ S) @ rows.conj().T
-    diagonal = (-2.0 * Z.diagonal().real).tolist()
-    cross = (-(Z[k:k + m, k + m:].diagonal().real + Z[k + m:, k:k + m].diagonal().real)).tolist()
-    return _summary(diagonal[:k], diagonal[k:k + m], diagonal[k + m:], cross)
+    # W over the kept rows, twice (for the other members), in Wn2: -(Wn2 N0 / 2 + diag(e^{l d}) Wn2 Nx) Wn2' / (l_i + l_j);
+    # [Wn2; Wn2 e^{l d}]' over the kept columns times -[N0 / 2, Nx'] gives its left factor in one product
+    delays = np.exp(kept * road.delay_column)                                    # [1; e^{l d}], (2, kept)
+    stacked = Wn2[:, 1::2] * delays[:, None, :]                                  # (2, 4, kept)
+    W = np.dot(np.dot(road.noise_columns, stacked.reshape(2 * r, -1)).T, Wn2)   # (kept, all)
+    W /= denominators[:, :columns]
+    # Re((R0 V)_kept W (R0 V)'): R0 P R0' is its symmetric part
+    Z = np.dot(np.dot(rows[:, 1::2], W), rows.T).real
+    entries = Z.take(_needed_entries(k, m)).tolist()
+    variances, forces_strokes, strokes_forces = entries[:k + 2 * m], entries[k + 2 * m:k + 3 * m], entries[k + 3 * m:]
+    cross = [0.5 * (a + b) for a, b in zip(forces_strokes, strokes_forces)]
+    return _summary(variances[:k], variances[k:k + m], variances[k + m:], cross)
 
 
-_EYE4 = np.eye(4, dtype=complex)
+@functools.lru_cache(maxsize=8)
+def _needed_entries(k: int, m: int) -> np.ndarray:
+    """Flat indices, in a (k + 2 m) square matrix, of its diagonal, then of the force-stroke entries
+    ``(k + i, k + m + i)`` and the stroke-force ones ``(k + m + i, k + i)`` of the m corners."""
+    size, corners = k + 2 * m, np.arange(m)
+    index = np.concatenate((np.arange(size) * (size + 1), (k + corners) * size + k + m + corners,
+                            (k + m + corners) * size + k + corners))
+    index.setflags(write=False)
+    return index
+
+
+_BASIS_TEMPLATES: dict = {}
+
+
+def _basis_template(road_states: int, rows: int, vehicle_columns: int) -> np.ndarray:
+    """Zeros, except for the identity in the road poles' columns of the first ``road_states`` rows (read-only)."""
+    key = (road_states, rows, vehicle_columns)
+    template = _BASIS_TEMPLATES.get(key)
+    if template is None:
+        template = np.zeros((road_states + rows, vehicle_columns + 2 * road_states), dtype=complex)
+        template[:road_states, vehicle_columns::2] = template[:road_states, vehicle_columns + 1::2] = np.eye(road_states)
+        template.setflags(write=False)
+        _BASIS_TEMPLATES[key] = template
+    return template
 
 
 def _fro2(M: np.ndarray) -> float:
     return float(np.vdot(M, M).real)
 
 
-_GEEV_LWORK: dict = {}
-_PAIR_TRANSFORMS: dict = {}
+_LWORK: dict = {}  # dgeev's and dgetri's workspace sizes per order n
 
 
-def _pair_transforms(wi: np.ndarray):
-    """``(T, T^-1)`` with ``V = Vr T``: LAPACK's real eigenvector matrix ``Vr`` holds a complex pair
-    (``wi[j] > 0``, ``wi[j + 1] = -wi[j]``) as its real and imaginary parts, so ``T = [[1, 1], [i, -i]]`` on the
-    pair's two columns and ``T^-1 = [[1, -i], [1, i]] / 2`` (cached per pattern of pairs)."""
-    key = (wi > 0).tobytes()
-    cached = _PAIR_TRANSFORMS.get(key)
-    if cached is None:
-        n = wi.size
-        T = np.eye(n, dtype=complex)
-        T_inv = np.eye(n, dtype=complex)
-        for j in np.flatnonzero(wi > 0):
-            T[j:j + 2, j:j + 2] = [[1.0, 1.0], [1j, -1j]]
-            T_inv[j:j + 2, j:j + 2] = [[0.5, -0.5j], [0.5, 0.5j]]
-        if len(_PAIR_TRANSFORMS) >= 64:
-            _PAIR_TRANSFORMS.clear()
-        cached = _PAIR_TRANSFORMS[key] = (T, T_inv)
-    return cached
+@dataclass(frozen=True)
+class _SlotLayout:
+    """The modes of a real matrix in slot pairs, from LAPACK's dgeev: a complex pair ``l, conj(l)`` (consecutive,
+    ``Im l > 0`` first, eigenvectors ``x +- i y`` stored as the real columns ``x, y``) is a slot pair, and so is a
+    real mode with itself (eigenvector ``x``, imaginary part ``y = 0``).
+
+    ``interleave`` puts LAPACK's columns in the (re, im) layout, ``eigenvalues`` LAPACK's eigenvalues in slot
+    pairs (``l, conj(l)`` or ``l, l``); both are LAPACK's own for complex pairs only (``slots`` None).
+    """
+
+    size: int                          # h: slot pairs
+    slots: np.ndarray | None           # LAPACK column j -> its column in the (re, im) layout (2 h columns)
+    eigenvalue_index: np.ndarray | None  # (2 h,) into LAPACK's eigenvalues
+
+    def interleave(self, X: np.ndarray) -> np.ndarray:
+        """``X``'s columns (LAPACK's order) in the (re, im) layout: per slot pair its real column and its
+        imaginary one (zero for a real mode), so that ``.view(complex)`` reads ``x + i y`` per slot pair."""
+        if self.slots is None:
+            return X
+        out = np.zeros((X.shape[0], 2 * self.size))
+        out[:, self.slots] = X
+        return out
+
+    def eigenvalues(self, eigenvalues: np.ndarray) -> np.ndarray:
+        return eigenvalues if self.eigenvalue_index is None else eigenvalues[self.eigenvalue_index]
+
+
+_SLOT_LAYOUTS: dict = {}
+
+
+def _slot_layout(wi: np.ndarray) -> _SlotLayout:
+    """The :class:`_SlotLayout` of the imaginary parts ``wi`` of dgeev's eigenvalues (cached per pattern)."""
+    n = wi.size
+    # without a real mode the pattern is LAPACK's pairs (0, 1), (2, 3)...: no need to read it
+    key = n if np.count_nonzero(wi) == n else (wi > 0).tobytes()
+    layout = _SLOT_LAYOUTS.get(key)
+    if layout is None:
+        slots, eigenvalue_index = np.empty(n, dtype=np.intp), []
+        for j in range(n):
+            q = len(eigenvalue_index) // 2       # the next slot pair
+            if wi[j] > 0:                        # a complex pair (j, j + 1)
+                slots[j:j + 2] = 2 * q, 2 * q + 1
+                eigenvalue_index += [j, j + 1]
+            elif wi[j] == 0:                     # a real mode, with a zero imaginary column
+                slots[j] = 2 * q
+                eigenvalue_index += [j, j]
+        if eigenvalue_index == list(range(n)):   # complex pairs only
+            layout = _SlotLayout(n // 2, None, None)
+        else:
+            layout = _SlotLayout(len(eigenvalue_index) // 2, slots, np.array(eigenvalue_index))
+            layout.slots.setflags(write=False)
+            layout.eigenvalue_index.setflags(write=False)
+        if len(_SLOT_LAYOUTS) >= 64:
+            _SLOT_LAYOUTS.clear()
+        _SLOT_LAYOUTS[key] = layout
+    return layout
 
 
 def _assemble(A0, P11, P12, Q12, road):
