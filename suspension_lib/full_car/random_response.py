@@ -22,6 +22,7 @@ from typing import NamedTuple
 
 import numpy as np
 import scipy.linalg
+from scipy.linalg.blas import dgemm
 from scipy.linalg.lapack import dgeev, dgeev_lwork, dgetrf, dgetri, dgetri_lwork, dtrsyl
 
 from ..validation import InputTypeError, finite_array, positive_finite
@@ -113,9 +114,9 @@ def _loop_and_rows(car, gain, speed_kmh, road, closed_loop):
     part = _road_part(road, speed, p.front_track, p.rear_track, p.wheelbase)
     templates = _templates(car, part)
     if closed_loop is None:
-        # [A - B G; C - D G; -G; V0] in one product; finite_array checks the gain (real, finite, (4, 14))
+        # [A - B G; C - D G; -G; V0] = loop_rows - loop_inputs G in one BLAS call (its transpose, C-ordered)
         loop = templates.loop_rows if gain is None else \
-            templates.loop_rows - np.dot(templates.loop_inputs, finite_array("gain", gain, (4, 14)))
+            dgemm(-1.0, _checked_gain(gain).T, templates.loop_inputs.T, 1.0, templates.loop_rows.T).T
         return loop[:14], templates.E, loop[14:], templates.R0_road, part
     G = _ZERO_GAIN if gain is None else finite_array("gain", gain, (4, 14))
     A = finite_array("closed_loop", closed_loop, (14, 14))
@@ -123,6 +124,15 @@ def _loop_and_rows(car, gain, speed_kmh, road, closed_loop):
     rows[0] = np.array([1.0, -p.driver_x, p.driver_y]) @ A[7:10]   # the driver's acceleration from A's rows
     np.negative(G, out=rows[11:15])
     return A, templates.E, rows, templates.R0_road, part
+
+
+def _checked_gain(gain) -> np.ndarray:
+    """``finite_array("gain", gain, (4, 14))``, without its copy for a float array of that shape: its entries
+    are all finite if their sum of squares is (an overflow falls back to the full check)."""
+    if type(gain) is np.ndarray and gain.dtype == np.float64 and gain.shape == (4, 14) \
+            and math.isfinite(np.vdot(gain, gain)):
+        return gain
+    return finite_array("gain", gain, (4, 14))
 
 
 class _Templates(NamedTuple):
@@ -273,9 +283,9 @@ class _RoadPart:
     Q22: np.ndarray | None = None      # the road block of the noise term, q (Gr Gr' + Phi22 Xr + Xr' Phi22')
     mu: np.ndarray | None = None       # the road filter's poles, diag(Ar) (Ar is diagonal)
     mu_max: float = 0.0                # max(mu)
-    mu_pairs_negated: np.ndarray | None = None  # each pole twice (as the fast path's columns), then -mu
-    noise_columns: np.ndarray | None = None  # -q [Gr Gr' / 2, Xr'], (4, 8): the noise term of the fast path
-    delay_column: np.ndarray | None = None   # [[0], [d]]: the exponents 0 and l d from one product
+    pole_values: np.ndarray | None = None    # [mu, -mu, 0], as the fast path reads its columns' eigenvalues
+    noise_columns: np.ndarray | None = None  # -q [Gr Gr' / 2, Xr'] (complex), (4, 8): the fast path's noise term
+    delay_column: np.ndarray | None = None   # [[0], [d]] (complex): the exponents 0 and l d from one product
 
 
 @functools.lru_cache(maxsize=128)
@@ -293,9 +303,9 @@ def _road_part(road: RillRoad, speed_m_s: float, front_track: float, rear_track:
     parts = _RoadPart(road.xf(front_track, rear_track), Ar, Gr, Xr, Phi22, 0.5 * (P22 + P22.T), Tr, Zr, q, d,
                       Q22=Q22, mu=np.diag(Ar).copy(),
                       mu_max=float(np.diag(Ar).max()),
-                      mu_pairs_negated=np.concatenate((np.repeat(np.diag(Ar), 2), -np.diag(Ar))),
-                      noise_columns=-q * np.concatenate([0.5 * (Gr @ Gr.T), Xr.T], axis=1),
-                      delay_column=np.array([[0.0], [d]]))
+                      pole_values=np.concatenate((np.diag(Ar), -np.diag(Ar), [0.0])),
+                      noise_columns=-q * np.concatenate([0.5 * (Gr @ Gr.T), Xr.T], axis=1).astype(complex),
+                      delay_column=np.array([[0.0], [d]], dtype=complex))
     if np.count_nonzero(Ar - np.diag(np.diag(Ar))):
         raise ValueError("the road filter Ar must be diagonal (each road state a first-order filter)")
     for value in vars(parts).values():
@@ -328,10 +338,10 @@ def _eigen_rms(system: AugmentedRoadSystem, road: "_RoadPart") -> dict | None:
       ``V^-1 Phi = diag(e^{l d}) V^-1``, ``V^-1 Q V^-T = K + K'``, ``K = (Wn N0 / 2 + diag(e^{l d}) Wn Nx) Wn'``
       (``N0 = q Gr Gr'``, ``Nx = q Xr``), without forming ``Phi``; ``X = W / 2 + W' / 2`` with
       ``W_ij = -2 K_ij / (l_i + l_j)``, so the output covariance is the symmetric part of ``(R0 V) W (R0 V)'``.
-    - ``A`` is real: the modes come in conjugate pairs (a real mode pairs with itself, see
-      :class:`_SlotLayout`), and so do their columns of ``V``, rows of ``V^-1`` and entries of ``W``, so the
-      terms of the pair's other member are the conjugates of its kept member's: the real part of the sum
-      over all modes ``i`` is twice that over one member of each pair.
+    - ``A`` is real: its modes come in conjugate pairs, and a real mode or road pole is paired with itself, its
+      two columns holding half of its row of ``V^-1`` each (:class:`_SlotLayout`). Conjugate columns give
+      conjugate terms, so the real part of the sum over all columns ``i`` is twice that over the kept ones,
+      one per pair.
 
     ``V1`` and ``V1^-1`` come from LAPACK's real eigenvector matrix ``Vr`` (a complex pair's columns hold its
     real and imaginary parts) and its inverse. The result is trusted when ``V`` is well conditioned (a bound on
@@ -354,8 +364,10 @@ def _eigen_rms_blocks(A, E, R0_vehicle, R0_road, k, m, road) -> dict | None:
     if lwork is None:
         lwork = _LWORK[n] = (max(int(dgeev_lwork(n, compute_vl=0, compute_vr=1)[0]), 4 * n),
                              max(int(dgetri_lwork(n)[0]), n))
-    # a Fortran-ordered copy (LAPACK's layout) may be overwritten; f2py's own conversion of the slice is slower
-    wr, wi, _, vr, info = dgeev(np.array(A, order="F"), compute_vl=0, compute_vr=1, lwork=lwork[0], overwrite_a=1)
+    # a Fortran-ordered copy (LAPACK's layout) may be overwritten; f2py's own conversion of the slice is slower.
+    # The LAPACK wrappers' options are passed by position (f2py parses keywords slowly): here compute_vl=0,
+    # compute_vr=1, lwork, overwrite_a=1
+    wr, wi, _, vr, info = dgeev(np.array(A, order="F"), 0, 1, lwork[0], 1)
     if info != 0:
         return None
     worst = max(wr.tolist())
@@ -363,37 +375,36 @@ def _eigen_rms_blocks(A, E, R0_vehicle, R0_road, k, m, road) -> dict | None:
         worst = max(worst, road.mu_max)
         raise UnstableSystemError(f"the closed loop is not asymptotically stable (largest pole real part "
                                   f"{worst:+.4g} rad/s): no steady rms exists")
-    lu, piv, info = dgetrf(vr)
+    layout = _slot_layout(wi, r)
+    h = layout.size
+    kept = h + r
+    # A complex view of the (re, im) layout reads a pair's columns x, y of Vr as x + i y and its rows u, v of
+    # Vr^-1 as u + i v. The kept member of a pair is l with Im l < 0: eigenvector x - i y, row (u + i v) / 2 of
+    # V1^-1 (T^-1 Vr^-1 with T = [[1, 1], [i, -i]] on the pair).
+    plus_rows = layout.interleave(np.dot(R0_vehicle, vr)).view(complex)   # R0 (x + i y), (19, h)
+    lu, piv, info = dgetrf(vr, 1)                                         # overwrite_a=1
     if info != 0:
         return None
-    vr_inv, info = dgetri(lu, piv, lwork=lwork[1], overwrite_lu=1)
+    vr_inv, info = dgetri(lu, piv, lwork[1], 1)                           # lwork, overwrite_lu=1
     if info != 0:
         return None
-    layout = _slot_layout(wi)
-    vehicle = 2 * layout.size
-    # The columns of the basis in slot pairs: a complex pair's member with Im l > 0 (eigenvector x + i y) then the
-    # kept one, l with Im l < 0 (eigenvector x - i y, row (u + i v) / 2 of V1^-1, u and v the pair's rows of
-    # Vr^-1); then each road pole twice. A complex view of the (re, im) layout reads x + i y and u + i v.
-    plus_rows = layout.interleave(np.dot(R0_vehicle, vr)).view(complex)      # R0 (x + i y), (19, h)
-    inverse_E = layout.interleave(np.dot(E.T, vr_inv.T)).view(complex)       # ((u + i v) E)', (4, h)
-    # the eigenvalues of the columns, then the road poles negated: one sum gives the denominators l_i + l_j of W
-    # (i kept) and l_i - m_j of V1^-1 Y
-    lam = np.concatenate((layout.eigenvalues(wr + 1j * wi), road.mu_pairs_negated))
-    columns = lam.size - r
-    kept = lam[1:columns:2]
-    denominators = kept[:, None] + lam                                          # (kept, all + 4)
-    # Both members of a slot pair hold half of the mode's row of V^-1 (the two halves of a real mode add up to
-    # it), so twice that row is stored: Wn2 = 2 V^-1[:, road] per column, (u + i v) E / (l - m_j) for the kept
-    # member of a complex pair (V1^-1 Y needs no solve), the identity for the road poles (in the template).
-    # Wn2 and R0 V share one array, so that one conjugation completes the other members of both.
-    basis = _basis_template(r, R0_vehicle.shape[0], vehicle).copy()
+    inverse_E = layout.interleave(np.dot(E.T, vr_inv.T)).view(complex)    # ((u + i v) E)', (4, h)
+    # the columns' eigenvalues (see _SlotLayout), then the road poles negated, so that one sum gives the
+    # denominators l_i + l_j of W (i kept) and l_i - m_j of V1^-1 Y
+    lam = np.concatenate((wr, wi, road.pole_values)).take(layout.eigenvalue_index).view(complex)
+    columns = 2 * kept
+    denominators = lam[:kept, None] + lam                                 # (kept, columns + 4)
+    # Wn2 = 2 V^-1[:, road] per column: (u + i v) E / (l - m_j) for a kept vehicle mode (V1^-1 Y needs no
+    # solve; a real mode's two columns hold half of its row each), the identity for the road poles (in the
+    # template). Wn2 and R0 V share one array, so that one conjugation completes the other members of both.
+    basis = _basis_template(r, R0_vehicle.shape[0], h).copy()
     Wn2, rows = basis[:r], basis[r:]
-    np.divide(inverse_E, denominators[:layout.size, columns:].T, out=Wn2[:, 1:vehicle:2])
-    np.conjugate(plus_rows, out=rows[:, 1:vehicle:2])
+    np.divide(inverse_E, denominators[:h, columns:].T, out=Wn2[:, :h])
+    np.conjugate(plus_rows, out=rows[:, :h])
     # the road poles' eigenvectors [Y; I] are real: R0 [Y; I] = R0_road + R0_vehicle Y with
-    # Y = V1 (V1^-1 Y) = -Re(V1 Wn2) over the kept modes
-    np.subtract(R0_road, np.dot(rows[:, 1:vehicle:2], Wn2[:, 1:vehicle:2].T).real, out=rows[:, vehicle + 1::2])
-    np.conjugate(basis[:, 1::2], out=basis[:, ::2])
+    # Y = V1 (V1^-1 Y) = -Re(V1 Wn2) over the kept modes (the imaginary parts stay the template's zeros)
+    np.subtract(R0_road, np.dot(rows[:, :h], Wn2[:, :h].T).real, out=rows.real[:, h:kept])
+    np.conjugate(basis[:, :kept], out=basis[:, kept:])
     # LAPACK normalises each eigenvector of A to unit length, so ||V1||_F^2 <= 2 n and ||Y||_F^2 <= 2 n ||V1^-1 Y||_F^2:
     # ||V||_F^2 <= 2 n (1 + ||V1^-1 Y||_F^2) + 4 and ||V^-1||_F^2 = ||V1^-1||_F^2 + ||V1^-1 Y||_F^2 + 4, where
     # ||V1^-1||_F^2 = ||T^-1 Vr^-1||_F^2 <= ||Vr^-1||_F^2 (T^-1 weighs the squared rows of Vr^-1 by 1 or 1/2) and
@@ -402,18 +413,15 @@ def _eigen_rms_blocks(A, E, R0_vehicle, R0_road, k, m, road) -> dict | None:
     wn2 = _fro2(Wn2) / 2
     if not (2 * n * (wn2 - 3) + 4) * (_fro2(vr_inv.T) + wn2) < 1e12:
         return None
-    # W over the kept rows, twice (for the other members), in Wn2: -(Wn2 N0 / 2 + diag(e^{l d}) Wn2 Nx) Wn2' / (l_i + l_j);
-    # [Wn2; Wn2 e^{l d}]' over the kept columns times -[N0 / 2, Nx'] gives its left factor in one product
-    delays = np.exp(kept * road.delay_column)                                    # [1; e^{l d}], (2, kept)
-    stacked = Wn2[:, 1::2] * delays[:, None, :]                                  # (2, 4, kept)
-    W = np.dot(np.dot(road.noise_columns, stacked.reshape(2 * r, -1)).T, Wn2)   # (kept, all)
+    # W over the kept rows, doubled (for the other members), is -(Wn2 N0 / 2 + diag(e^{l d}) Wn2 Nx) Wn2' / (l_i + l_j)
+    # in Wn2; -[N0 / 2, Nx'] times [Wn2; Wn2 diag(e^{l d})]' (kept columns) gives its left factor in one product
+    delays = np.exp(lam[:kept] * road.delay_column)                      # [1; e^{l d}], (2, kept)
+    stacked = Wn2[:, :kept] * delays[:, None, :]                         # (2, 4, kept)
+    W = np.dot(np.dot(road.noise_columns, stacked.reshape(2 * r, kept)).T, Wn2)   # (kept, columns)
     W /= denominators[:, :columns]
     # Re((R0 V)_kept W (R0 V)'): R0 P R0' is its symmetric part
-    Z = np.dot(np.dot(rows[:, 1::2], W), rows.T).real
-    entries = Z.take(_needed_entries(k, m)).tolist()
-    variances, forces_strokes, strokes_forces = entries[:k + 2 * m], entries[k + 2 * m:k + 3 * m], entries[k + 3 * m:]
-    cross = [0.5 * (a + b) for a, b in zip(forces_strokes, strokes_forces)]
-    return _summary(variances[:k], variances[k:k + m], variances[k + m:], cross)
+    Z = np.dot(np.dot(rows[:, :kept], W), rows.T).real
+    return _summary_of_entries(Z.take(_needed_entries(k, m)).tolist(), k, m)
 
 
 @functools.lru_cache(maxsize=8)
@@ -430,13 +438,14 @@ def _needed_entries(k: int, m: int) -> np.ndarray:
 _BASIS_TEMPLATES: dict = {}
 
 
-def _basis_template(road_states: int, rows: int, vehicle_columns: int) -> np.ndarray:
+def _basis_template(road_states: int, rows: int, slot_pairs: int) -> np.ndarray:
     """Zeros, except for the identity in the road poles' columns of the first ``road_states`` rows (read-only)."""
-    key = (road_states, rows, vehicle_columns)
+    key = (road_states, rows, slot_pairs)
     template = _BASIS_TEMPLATES.get(key)
     if template is None:
-        template = np.zeros((road_states + rows, vehicle_columns + 2 * road_states), dtype=complex)
-        template[:road_states, vehicle_columns::2] = template[:road_states, vehicle_columns + 1::2] = np.eye(road_states)
+        kept = slot_pairs + road_states
+        template = np.zeros((road_states + rows, 2 * kept), dtype=complex)
+        template[:road_states, slot_pairs:kept] = template[:road_states, kept + slot_pairs:] = np.eye(road_states)
         template.setflags(write=False)
         _BASIS_TEMPLATES[key] = template
     return template
@@ -451,17 +460,19 @@ _LWORK: dict = {}  # dgeev's and dgetri's workspace sizes per order n
 
 @dataclass(frozen=True)
 class _SlotLayout:
-    """The modes of a real matrix in slot pairs, from LAPACK's dgeev: a complex pair ``l, conj(l)`` (consecutive,
-    ``Im l > 0`` first, eigenvectors ``x +- i y`` stored as the real columns ``x, y``) is a slot pair, and so is a
-    real mode with itself (eigenvector ``x``, imaginary part ``y = 0``).
+    """The columns of the fast path's basis for one pattern of LAPACK's (dgeev's) eigenvalues of the n x n loop:
+    the kept modes, one per slot pair, and the r road poles, then the other members in the same order.
 
-    ``interleave`` puts LAPACK's columns in the (re, im) layout, ``eigenvalues`` LAPACK's eigenvalues in slot
-    pairs (``l, conj(l)`` or ``l, l``); both are LAPACK's own for complex pairs only (``slots`` None).
+    A complex pair ``l, conj(l)`` (consecutive, ``Im l > 0`` first, eigenvectors ``x +- i y`` stored as the real
+    columns ``x, y``) is a slot pair, its kept member ``l`` with ``Im l < 0``; a real mode (eigenvector ``x``,
+    imaginary part ``y = 0``) or a road pole pairs with itself. ``interleave`` puts LAPACK's columns in the
+    (re, im) layout of the slot pairs; ``eigenvalue_index`` reads the columns' eigenvalues (as (re, im) pairs),
+    then the road poles negated, from ``[wr, wi, mu, -mu, 0]``.
     """
 
-    size: int                          # h: slot pairs
-    slots: np.ndarray | None           # LAPACK column j -> its column in the (re, im) layout (2 h columns)
-    eigenvalue_index: np.ndarray | None  # (2 h,) into LAPACK's eigenvalues
+    size: int                     # h: slot pairs of the loop
+    slots: np.ndarray | None      # LAPACK column j -> its column in the (re, im) layout; None: LAPACK's own
+    eigenvalue_index: np.ndarray  # (2 (2 h + 3 r),)
 
     def interleave(self, X: np.ndarray) -> np.ndarray:
         """``X``'s columns (LAPACK's order) in the (re, im) layout: per slot pair its real column and its
@@ -472,35 +483,38 @@ class _SlotLayout:
         out[:, self.slots] = X
         return out
 
-    def eigenvalues(self, eigenvalues: np.ndarray) -> np.ndarray:
-        return eigenvalues if self.eigenvalue_index is None else eigenvalues[self.eigenvalue_index]
-
 
 _SLOT_LAYOUTS: dict = {}
 
 
-def _slot_layout(wi: np.ndarray) -> _SlotLayout:
+def _slot_layout(wi: np.ndarray, road_states: int) -> _SlotLayout:
     """The :class:`_SlotLayout` of the imaginary parts ``wi`` of dgeev's eigenvalues (cached per pattern)."""
     n = wi.size
     # without a real mode the pattern is LAPACK's pairs (0, 1), (2, 3)...: no need to read it
-    key = n if np.count_nonzero(wi) == n else (wi > 0).tobytes()
+    key = (n if np.count_nonzero(wi) == n else (wi > 0).tobytes(), road_states)
     layout = _SLOT_LAYOUTS.get(key)
     if layout is None:
-        slots, eigenvalue_index = np.empty(n, dtype=np.intp), []
+        slots, kept, others = np.empty(n, dtype=np.intp), [], []
         for j in range(n):
-            q = len(eigenvalue_index) // 2       # the next slot pair
             if wi[j] > 0:                        # a complex pair (j, j + 1)
-                slots[j:j + 2] = 2 * q, 2 * q + 1
-                eigenvalue_index += [j, j + 1]
+                slots[j:j + 2] = 2 * len(kept), 2 * len(kept) + 1
+                kept.append(j + 1)
+                others.append(j)
             elif wi[j] == 0:                     # a real mode, with a zero imaginary column
-                slots[j] = 2 * q
-                eigenvalue_index += [j, j]
-        if eigenvalue_index == list(range(n)):   # complex pairs only
-            layout = _SlotLayout(n // 2, None, None)
-        else:
-            layout = _SlotLayout(len(eigenvalue_index) // 2, slots, np.array(eigenvalue_index))
-            layout.slots.setflags(write=False)
-            layout.eigenvalue_index.setflags(write=False)
+                slots[j] = 2 * len(kept)
+                kept.append(j)
+                others.append(j)
+        # (re, im) places in [wr, wi, mu, -mu, 0] of the kept modes, the road poles, the other members, the road
+        # poles again and the negated ones
+        zero = np.full(road_states, 2 * n + 2 * road_states)
+        road, negated = 2 * n + np.arange(road_states), 2 * n + road_states + np.arange(road_states)
+        kept, others = np.array(kept), np.array(others)
+        index = np.concatenate([np.column_stack(places).ravel() for places in
+                                ((kept, n + kept), (road, zero), (others, n + others), (road, zero), (negated, zero))])
+        layout = _SlotLayout(len(kept), None if 2 * len(kept) == n else slots, index)
+        for array in (layout.slots, layout.eigenvalue_index):
+            if array is not None:
+                array.setflags(write=False)
         if len(_SLOT_LAYOUTS) >= 64:
             _SLOT_LAYOUTS.clear()
         _SLOT_LAYOUTS[key] = layout
@@ -588,18 +602,26 @@ def summarise(system: AugmentedRoadSystem, P: np.ndarray) -> dict:
         (``E[u v]`` summed over the corners; > 0: the actuators deliver power on average).
     """
     UP = system.U0 @ P
-    return _summary(((system.C0 @ P) * system.C0).sum(axis=1), (UP * system.U0).sum(axis=1),
-                    ((system.V0 @ P) * system.V0).sum(axis=1), (UP * system.V0).sum(axis=1))
+    return _summary(((system.C0 @ P) * system.C0).sum(axis=1).tolist(), (UP * system.U0).sum(axis=1).tolist(),
+                    ((system.V0 @ P) * system.V0).sum(axis=1).tolist(), (UP * system.V0).sum(axis=1).tolist())
+
+
+def _summary_of_entries(entries: list, k: int, m: int) -> dict:
+    """:func:`_summary` from the fast path's entries: the k + 2 m variances (outputs, forces, stroke velocities),
+    then the m force-stroke and the m stroke-force covariances (their mean is the covariance)."""
+    size = k + 2 * m
+    cross = [0.5 * (a + b) for a, b in zip(entries[size:size + m], entries[size + m:])]
+    return _summary(entries[:k], entries[k:k + m], entries[k + m:size], cross)
 
 
 def _summary(output_variances, su2, sv2, cov) -> dict:
     """The dict of :func:`rms_response` from the output variances and, per corner, the variances of force
-    ``su2`` and stroke velocity ``sv2`` and their covariance ``cov`` (sequences of floats; a handful of
+    ``su2`` and stroke velocity ``sv2`` and their covariance ``cov`` (lists of Python floats; a handful of
     numbers, so plain floats are quicker than arrays)."""
-    out = {name: math.sqrt(v) if v > 0 else 0.0 for name, v in zip(OUTPUT_NAMES, map(float, output_variances))}
+    out = {name: math.sqrt(v) if v > 0 else 0.0 for name, v in zip(OUTPUT_NAMES, output_variances)}
     power = 0.0
     mean_power = 0.0
-    for u2, v2, c in zip(map(float, su2), map(float, sv2), map(float, cov)):
+    for u2, v2, c in zip(su2, sv2, cov):
         p2 = u2 * v2 + 2 * c * c                       # s_u^2 s_v^2 (1 + 2 rho^2)
         power += math.sqrt(p2) if p2 > 0 else 0.0
         mean_power += c
