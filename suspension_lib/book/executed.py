@@ -247,23 +247,22 @@ def wait_for_copy(copy_path, out_dir, timeout_s: float, poll_s: float = 0.5) -> 
         ``"copy"`` (the copy is there), ``"failed"`` (its notebook failed), ``"finished"`` (the executor
         finished without writing it) or ``"timeout"``.
     """
-    import math
     import time
 
-    if not (isinstance(timeout_s, (int, float)) and math.isfinite(timeout_s) and timeout_s >= 0):
-        raise ValueError(f"timeout_s must be a finite number >= 0, got {timeout_s!r}")
-    if not (isinstance(poll_s, (int, float)) and math.isfinite(poll_s) and poll_s > 0):
-        raise ValueError(f"poll_s must be a finite number > 0, got {poll_s!r}")
+    from ..validation import nonnegative_finite, positive_finite
+
+    timeout_s = nonnegative_finite("timeout_s", timeout_s)
+    poll_s = positive_finite("poll_s", poll_s)
     copy_path = Path(copy_path)
     failed = copy_path.with_name(copy_path.name + FAILED_SUFFIX)
-    done = Path(out_dir)
+    finished = Path(out_dir) / DONE_MARKER
     deadline = time.monotonic() + timeout_s
     while True:
         if copy_path.is_file():
             return "copy"
         if failed.is_file():
             return "failed"
-        if (done / DONE_MARKER).is_file():
+        if finished.is_file():
             return "copy" if copy_path.is_file() else "finished"
         if time.monotonic() >= deadline:
             return "timeout"
